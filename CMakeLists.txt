@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(slosh VERSION 0.1.0 LANGUAGES CXX)
+
+# Options (all prefixed SLOSH_).
+option(SLOSH_BUILD_TESTS "Build the doctest unit and validation tests" ON)
+option(SLOSH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SLOSH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SLOSH_NATIVE "Compile for the build machine's CPU (-march=native); default is portable x86-64-v2" OFF)
+option(SLOSH_WERROR "Treat warnings as errors" OFF)
+set(SLOSH_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+    "Folder holding records/ and spectra-reference/ (tests skip when absent; env SLOSH_SHARED_DIR overrides at run time)")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(SloshOptions)
+
+find_package(TBB REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GSL REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+
+add_subdirectory(common)
+add_subdirectory(spectra)
+add_subdirectory(analytic)
+add_subdirectory(solver)
+add_subdirectory(pipeline)
+add_subdirectory(app)
+
+if(SLOSH_BUILD_TESTS)
+  enable_testing()
+  find_package(doctest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SLOSH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

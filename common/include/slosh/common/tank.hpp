@@ -1,0 +1,125 @@
+#pragma once
+// Rigid tank geometry: a box (L along the excitation x, width B, height H) or a vertical cylinder
+// (radius R, height H), both with a flat roof at z = H. Spec strings: "box:L=3,B=3,H=3",
+// "cylinder:R=1.744,H=3". Liquid depth (fill) is a separate number checked by validate_fill().
+#include <cmath>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include "slosh/common/error.hpp"
+#include "slosh/common/units.hpp"
+
+namespace slosh {
+
+enum class TankShape { Box, Cylinder };
+
+struct Tank {
+  TankShape shape = TankShape::Box;
+  double length = 3.0;  ///< box: inner length along x, m
+  double width = 3.0;   ///< box: inner width along y, m
+  double radius = 0.0;  ///< cylinder: inner radius, m
+  double height = 3.0;  ///< inner height to the flat roof, m
+
+  bool is_box() const { return shape == TankShape::Box; }
+  /// Half the extent along x: L/2 for the box, R for the cylinder (the wall probe's |x|).
+  double half_extent_x() const { return is_box() ? 0.5 * length : radius; }
+  /// Plan area, m^2.
+  double base_area() const { return is_box() ? length * width : kPi * radius * radius; }
+  double liquid_mass(double depth, double rho = 1000.0) const { return rho * base_area() * depth; }
+
+  /// The canonical spec string ("box:L=3,B=3,H=3").
+  std::string spec() const {
+    if (is_box()) return fmt::format("box:L={},B={},H={}", length, width, height);
+    return fmt::format("cylinder:R={},H={}", radius, height);
+  }
+  /// A short name for file names ("box-L3-B3-H3").
+  std::string slug() const {
+    std::string s = is_box() ? fmt::format("box-L{}-B{}-H{}", length, width, height)
+                             : fmt::format("cyl-R{}-H{}", radius, height);
+    for (auto& c : s)
+      if (c == '.') c = 'p';
+    return s;
+  }
+
+  void validate() const {
+    if (!(height > 0.0)) throw InputError(fmt::format("tank '{}': H must be positive", spec()));
+    if (is_box()) {
+      if (!(length > 0.0)) throw InputError(fmt::format("tank '{}': L must be positive", spec()));
+      if (!(width > 0.0)) throw InputError(fmt::format("tank '{}': B must be positive", spec()));
+    } else if (!(radius > 0.0)) {
+      throw InputError(fmt::format("tank '{}': R must be positive", spec()));
+    }
+  }
+
+  /// A fill depth must be positive and below the roof (a full tank has no free surface to slosh).
+  void validate_fill(double depth) const {
+    if (!(depth > 0.0) || !std::isfinite(depth))
+      throw InputError(fmt::format("fill depth {} m must be positive", depth));
+    if (depth >= height)
+      throw InputError(fmt::format("fill depth {} m is at or above the roof of tank '{}' (H = {} m)", depth,
+                                   spec(), height));
+  }
+
+  /// Parses "box:L=3,B=3,H=3" or "cylinder:R=1.744,H=3" (also "cyl:", D= instead of R=).
+  static Tank parse(std::string_view text) {
+    const auto colon = text.find(':');
+    if (colon == std::string_view::npos)
+      throw InputError(fmt::format("tank spec '{}': expected box:L=..,B=..,H=.. or cylinder:R=..,H=..", text));
+    const std::string kind(text.substr(0, colon));
+    Tank t;
+    if (kind == "box" || kind == "rect" || kind == "rectangular") t.shape = TankShape::Box;
+    else if (kind == "cylinder" || kind == "cyl" || kind == "circular") t.shape = TankShape::Cylinder;
+    else throw InputError(fmt::format("tank spec '{}': unknown shape '{}' (box or cylinder)", text, kind));
+
+    std::map<std::string, double> kv;
+    std::string_view rest = text.substr(colon + 1);
+    while (!rest.empty()) {
+      const auto comma = rest.find(',');
+      const std::string_view item = rest.substr(0, comma);
+      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+      const auto eq = item.find('=');
+      if (eq == std::string_view::npos)
+        throw InputError(fmt::format("tank spec '{}': '{}' is not KEY=VALUE", text, item));
+      const std::string key(item.substr(0, eq));
+      const std::string val(item.substr(eq + 1));
+      char* end = nullptr;
+      const double v = std::strtod(val.c_str(), &end);
+      if (val.empty() || *end != '\0')
+        throw InputError(fmt::format("tank spec '{}': value of '{}' is not a number", text, key));
+      if (kv.count(key)) throw InputError(fmt::format("tank spec '{}': '{}' given twice", text, key));
+      kv[key] = v;
+    }
+    auto take = [&](const char* key, bool required, double& out) {
+      auto it = kv.find(key);
+      if (it == kv.end()) {
+        if (required) throw InputError(fmt::format("tank spec '{}': missing {}=", text, key));
+        return false;
+      }
+      out = it->second;
+      kv.erase(it);
+      return true;
+    };
+    if (t.is_box()) {
+      take("L", true, t.length);
+      take("B", true, t.width);
+      take("H", true, t.height);
+    } else {
+      double d = 0.0;
+      if (!take("R", false, t.radius)) {
+        if (!take("D", false, d)) throw InputError(fmt::format("tank spec '{}': missing R= (or D=)", text));
+        t.radius = 0.5 * d;
+      }
+      take("H", true, t.height);
+      t.length = 2.0 * t.radius;
+      t.width = 2.0 * t.radius;
+    }
+    if (!kv.empty())
+      throw InputError(fmt::format("tank spec '{}': unknown key '{}' (box: L, B, H; cylinder: R or D, H)", text,
+                                   kv.begin()->first));
+    t.validate();
+    return t;
+  }
+};
+
+}  // namespace slosh

@@ -1,0 +1,29 @@
+# doctest unit and validation tests, one ctest per TEST_CASE (doctest_discover_tests).
+# Labels: unit | validation (external data or published values) | verification (slosh verify).
+# Tests needing ../shared exit 77 when it is absent, which ctest reports as skipped (never passed).
+include(${doctest_DIR}/doctest.cmake)
+
+add_library(slosh_test_main STATIC support/doctest_main.cpp)
+target_link_libraries(slosh_test_main PUBLIC doctest::doctest slosh::common)
+target_include_directories(slosh_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(slosh_test_main PUBLIC SLOSH_DEFAULT_SHARED_DIR="${SLOSH_SHARED_DIR}"
+                                                  SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# slosh_add_test(NAME SOURCES a.cpp b.cpp LIBS slosh::x LABEL unit|validation)
+function(slosh_add_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE slosh_test_main ${T_LIBS} slosh::warnings)
+  doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${T_LABEL} SKIP_RETURN_CODE 77
+                         ADD_LABELS 0)
+endfunction()
+
+add_subdirectory(common)
+foreach(component spectra analytic solver pipeline)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()
