@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   slosh::app::add_analytic_commands(app);
   slosh::app::add_solver_commands(app);
   slosh::app::add_pipeline_commands(app);
+  slosh::app::add_verify_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
