@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slosh/common/time_series.hpp"
@@ -26,12 +27,31 @@ struct Record {
   std::vector<std::string> header;  ///< header/comment lines as found (for metadata output)
   std::string description;          ///< one-line description (event, station, component) if known
   AccelUnit file_units = AccelUnit::G;
-  bool units_from_header = false;   ///< false: from ReadOptions or a documented default
-  bool synthetic = false;           ///< true when the file's header marks it synthetic
-  TimeSeries accel;                 ///< acceleration in m/s^2, t0 = 0
+  bool units_from_header = false;  ///< false: from ReadOptions or a documented default
+  bool synthetic = false;          ///< true when the file's header marks it synthetic
+  TimeSeries accel;                ///< acceleration in m/s^2, t0 = 0
 };
 
-/// Reads any supported format, auto-detected. Throws InputError naming file and line on bad input.
+/// Reads any supported format, auto-detected from the content. Throws InputError naming file and line on
+/// bad input (non-numeric token, declared NPTS/NDATA differing from the values found, non-uniform time
+/// column, ...). Units: `options.units` if given, else the header's ("UNITS OF G", SMC = cm/s^2, ESM
+/// UNITS key, "# units:" comment, a CSV column header "acc (g)"); a file that states none (for example a
+/// bare two-column .dat file) is an InputError asking for --units: there is no silent default.
 Record read_record(const std::filesystem::path& path, const ReadOptions& options = {});
+
+/// Metadata of a motion file written by slosh (read back by read_record as "two-column").
+struct MotionFileMeta {
+  std::string source;  ///< record path or "synthetic"
+  bool synthetic = false;
+  std::vector<std::pair<std::string, std::string>>
+      params;                         ///< e.g. {"magnitude","6.7"}, {"scale_pga_g","0.6"}
+  std::vector<std::string> comments;  ///< extra free '#' lines (without the '#')
+};
+
+/// The text of a motion file: '#' header lines (format, units: m/s2, dt, npts, source, synthetic,
+/// every parameter), a "time_s,accel_m_s2" column header, then one "t,a" row per sample (%.9g).
+std::string motion_csv(const TimeSeries& accel, const MotionFileMeta& meta);
+/// Writes motion_csv() atomically. `accel` must be in m/s^2.
+void write_motion_csv(const std::filesystem::path& path, const TimeSeries& accel, const MotionFileMeta& meta);
 
 }  // namespace slosh::spectra

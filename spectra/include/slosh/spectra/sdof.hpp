@@ -7,7 +7,8 @@
 
 namespace slosh::spectra {
 
-/// The eight recurrence coefficients x_{i+1} = A x_i + B [a_g,i; a_g,i+1], forcing -a_g (spectra.md §1.2, EERL 1968 eq. 2.7d/e).
+/// The eight recurrence coefficients x_{i+1} = A x_i + B [a_g,i; a_g,i+1], forcing -a_g (spectra.md §1.2,
+/// EERL 1968 eq. 2.7d/e).
 struct NigamJennings {
   double a11, a12, a21, a22;
   double b11, b12, b21, b22;
@@ -32,6 +33,19 @@ struct NigamJennings {
             1.0 / (w2 * dt);
     c.b22 = -E * (p * (C - zeta / s * S) - q * (wd * S + zeta * omega * C)) - 1.0 / (w2 * dt);
     return c;
+  }
+};
+
+/// Zero-order-hold (step-invariant) variant used by USGS PRISM (spectra.md §1.3):
+/// y_{k} = A y_{k-1} + [e, f]^T a_k for u'' + 2 zeta w u' + w^2 u = +a_g (PRISM's sign), A = the NJ A,
+/// e = (1 - a11)/w^2, f = a12. Offered for comparison with PRISM; NJ (first-order hold) is the default.
+struct ZeroOrderHold {
+  double a11, a12, a21, a22;
+  double e, f;
+
+  static ZeroOrderHold make(double omega, double zeta, double dt) {
+    const auto nj = NigamJennings::make(omega, zeta, dt);
+    return ZeroOrderHold{nj.a11, nj.a12, nj.a21, nj.a22, (1.0 - nj.a11) / (omega * omega), nj.a12};
   }
 };
 

@@ -1,2 +1,0 @@
-// placeholder so the target has a source until spectra lands
-namespace slosh::spectra { int component_version() { return 1; } }
