@@ -26,6 +26,8 @@ TEST_CASE("tank spec: bad input is rejected with the key named") {
   CHECK_THROWS_AS(Tank::parse("box:L=-3,B=3,H=3"), InputError);
   CHECK_THROWS_AS(Tank::parse("sphere:R=1"), InputError);
   CHECK_THROWS_AS(Tank::parse("box:L=abc,B=3,H=3"), InputError);
+  CHECK_THROWS_AS(Tank::parse("box:L=inf,B=3,H=3"), InputError);
+  CHECK_THROWS_AS(Tank::parse("cylinder:R=nan,H=3"), InputError);
   try {
     Tank::parse("box:L=3,B=3,H=3,Q=1");
   } catch (const InputError& e) {

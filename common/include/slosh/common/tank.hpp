@@ -43,6 +43,8 @@ struct Tank {
   }
 
   void validate() const {
+    for (double v : {length, width, radius, height})
+      if (!std::isfinite(v)) throw InputError(fmt::format("tank '{}': sizes must be finite numbers", spec()));
     if (!(height > 0.0)) throw InputError(fmt::format("tank '{}': H must be positive", spec()));
     if (is_box()) {
       if (!(length > 0.0)) throw InputError(fmt::format("tank '{}': L must be positive", spec()));
