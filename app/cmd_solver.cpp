@@ -1,6 +1,189 @@
-// Subcommands of slosh::solver (placeholder until the component lands).
+// `slosh simulate`: the SPH solver's command line (issue 4, item 7).
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "commands.hpp"
+#include "slosh/common/error.hpp"
+#include "slosh/common/units.hpp"
+#include "slosh/solver/simulation.hpp"
+#include "slosh/spectra/record.hpp"
 
 namespace slosh::app {
-void add_solver_commands(CLI::App& /*app*/) {}
+
+namespace {
+
+struct SimulateArgs {
+  solver::SimulationConfig cfg;
+  std::string tank = "box:L=3,B=3,H=3", motion, scale_pga, pressure_times;
+  bool count_only = false, paper_counts = false;
+};
+
+std::vector<double> parse_list(const std::string& text, const char* option) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0') throw InputError(fmt::format("{}: '{}' is not a number", option, item));
+    out.push_back(v);
+  }
+  return out;
+}
+
+solver::Excitation make_motion(const SimulateArgs& a) {
+  if (a.motion == "none" || a.motion.rfind("harmonic:", 0) == 0) {
+    if (!a.scale_pga.empty())
+      throw InputError("--scale-pga: only applies to a record (harmonic motions give a0 directly)");
+    return solver::Excitation::parse(a.motion);
+  }
+  spectra::Record rec = spectra::read_record(a.motion);
+  std::string label = rec.path.filename().string();
+  if (!a.scale_pga.empty()) {
+    const double target = parse_acceleration(a.scale_pga);
+    const double peak = rec.accel.peak_abs();
+    if (!(peak > 0.0)) throw InputError(where(a.motion, 0, "record is all zeros; cannot scale to a PGA"));
+    for (double& v : rec.accel.values) v *= target / peak;
+    label += fmt::format(" scaled to PGA {} m/s2", target);
+  }
+  return solver::Excitation::from_record(std::move(rec.accel), label);
+}
+
+void print_paper_counts() {
+  // The paper's liquid particle counts at dx = 0.05 m (paper.md) beside this placement's.
+  struct Row {
+    const char* name;
+    const char* tank;
+    double fill;
+    double paper;
+  };
+  const Row rows[] = {{"rectangular 67 %", "box:L=3,B=3,H=3", 2.0, 139240},
+                      {"rectangular 95 %", "box:L=3,B=3,H=3", 2.85, 198417},
+                      {"circular 67 %", "cylinder:R=1.744,H=3", 2.0, 151280},
+                      {"circular 95 %", "cylinder:R=1.744,H=3", 2.85, 215574}};
+  std::printf("%-18s %-22s %10s %10s %10s %8s\n", "tank", "spec", "liquid", "paper", "boundary", "diff");
+  for (const auto& r : rows) {
+    solver::SimulationConfig c;
+    c.tank = Tank::parse(r.tank);
+    c.fill = r.fill;
+    c.dx = 0.05;
+    const auto n = solver::count_particles(c);
+    std::printf("%-18s %-22s %10zu %10.0f %10zu %+7.2f%%\n", r.name, r.tank, n.fluid, r.paper, n.boundary,
+                100.0 * (static_cast<double>(n.fluid) - r.paper) / r.paper);
+  }
+}
+
+void print_progress(const solver::Progress& p, double& last_print) {
+  if (p.wall_s - last_print < 0.5 && p.t < p.duration) return;
+  last_print = p.wall_s;
+  const double rate = p.wall_s > 0 ? p.t / p.wall_s : 0.0;
+  const double eta = rate > 0 ? (p.duration - p.t) / rate : 0.0;
+  std::fprintf(stderr, "\rsimulate: t = %8.3f / %.3f s  steps %llu  %.1f steps/s  ETA %02d:%02d:%02d   ", p.t,
+               p.duration, static_cast<unsigned long long>(p.steps),
+               p.wall_s > 0 ? static_cast<double>(p.steps) / p.wall_s : 0.0, static_cast<int>(eta / 3600),
+               static_cast<int>(eta / 60) % 60, static_cast<int>(eta) % 60);
+  std::fflush(stderr);
+}
+
+void run_simulate(SimulateArgs& a) {
+  if (a.paper_counts) {
+    print_paper_counts();
+    return;
+  }
+  auto& c = a.cfg;
+  c.tank = Tank::parse(a.tank);
+  if (!a.pressure_times.empty()) c.pressure_times = parse_list(a.pressure_times, "--pressure-times");
+  if (a.count_only) {
+    const auto e = solver::estimate(c);
+    std::printf(
+        "liquid particles: %zu\nboundary particles: %zu\ntotal particles: %zu\nmemory estimate: %.1f MB "
+        "(%.0f bytes/particle)\nsmoothing length h: %.6g m\n",
+        e.particles.fluid, e.particles.boundary, e.particles.total(), e.bytes / 1e6, e.bytes_per_particle,
+        c.smoothing_length());
+    return;
+  }
+  if (a.motion.empty())
+    throw InputError("--motion: required (a record file, 'none' or 'harmonic:a0=0.02g,f=0.4')");
+  c.excitation = make_motion(a);
+  c.validate();
+  double last_print = -1.0;
+  solver::ProgressFn progress;
+  if (!c.quiet) progress = [&](const solver::Progress& p) { print_progress(p, last_print); };
+  const auto s = solver::run_simulation(c, progress);
+  if (!c.quiet) std::fprintf(stderr, "\n");
+  std::printf(
+      "status: %s\nliquid particles: %zu\nboundary particles: %zu\nsteps: %llu\nt_end_s: %.6f\n"
+      "wall_s: %.1f\neta_abs_max_m: %.4f\nroof_force_max_N: %.1f\nprobes: %s\n",
+      solver::to_string(s.status).c_str(), s.particles.fluid, s.particles.boundary,
+      static_cast<unsigned long long>(s.steps), s.t_end, s.wall_s, s.eta_abs_max_m, s.roof_force_max_N,
+      s.probes_csv.string().c_str());
+}
+
+}  // namespace
+
+void add_solver_commands(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  auto& c = args->cfg;
+  auto* sub =
+      app.add_subcommand("simulate", "3D/2D WCSPH sloshing simulation of a rigid tank under base motion");
+  sub->footer(
+      "Examples:\n"
+      "  slosh simulate --tank box:L=3,B=3,H=3 --fill 2 --motion ../shared/records/kobe_1995_KJMA_000.AT2 "
+      "\\\n"
+      "      --scale-pga 0.6g --dx 0.1 --duration 5 --out out/kobe-box\n"
+      "  slosh simulate --tank box:L=3,B=3,H=3 --fill 2 --motion none --initial-tilt 0.03 --dim 2 --dx 0.05 "
+      "\\\n"
+      "      --duration 10 --out out/decay2d\n"
+      "  slosh simulate --tank cylinder:R=1.744,H=3 --fill 2 --motion harmonic:a0=0.02g,f=0.4 --out out/h\n"
+      "  slosh simulate --paper-counts        (particle counts of the paper's four tanks at dx = 0.05 m)\n"
+      "Outputs in DIR: probes.csv (t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,\n"
+      "base_moment_Nm,mass_kg,dt_s), health.csv, pressure_t*.csv, pressure_series.csv, vtk/*.vtp, run.json,\n"
+      "checkpoint.bin. A run killed or interrupted continues with the same command plus --resume.");
+  sub->add_option("--tank", args->tank, "tank spec: box:L=..,B=..,H=.. or cylinder:R=..,H=..")
+      ->capture_default_str();
+  sub->add_option("--fill", c.fill, "still-water depth D, m")->capture_default_str();
+  sub->add_option("--motion", args->motion,
+                  "record file (any format spectra reads), 'none', or harmonic:a0=0.02g,f=0.4");
+  sub->add_option("--scale-pga", args->scale_pga, "scale the record to this PGA (0.6g, 5.886, 300gal)");
+  sub->add_option("--dim", c.dim, "3, or 2 (x-z slice of a box)")->capture_default_str();
+  sub->add_option("--dx", c.dx, "particle spacing, m")->capture_default_str();
+  sub->add_option("--duration", c.duration, "simulated time, s")->capture_default_str();
+  sub->add_option("--start", c.start, "time offset into the motion, s")->capture_default_str();
+  sub->add_option("--output-dt", c.output_dt, "probe interval, s")->capture_default_str();
+  sub->add_option("--vtk-dt", c.vtk_dt, "VTK snapshot interval, s (0 = off)")->capture_default_str();
+  sub->add_option("--pressure-times", args->pressure_times,
+                  "times of wall pressure profiles, s: 2.3,2.7,3.0");
+  sub->add_option("--kernel", c.kernel, "cubic-spline | wendland-c2")->capture_default_str();
+  sub->add_option("--coefh", c.coefh, "h = coefh sqrt(dim) dx")->capture_default_str();
+  sub->add_option("--coefsound", c.coefsound, "c0 = coefsound sqrt(g D)")->capture_default_str();
+  sub->add_option("--alpha", c.alpha, "artificial viscosity coefficient")->capture_default_str();
+  sub->add_option("--delta", c.delta, "delta-SPH density diffusion (Molteni & Colagrossi 2009), 0 = off")
+      ->capture_default_str();
+  sub->add_option("--shepard", c.shepard_every, "Shepard density filter every N steps (0 = off)")
+      ->capture_default_str();
+  sub->add_option("--xsph", c.xsph, "XSPH epsilon (0 = off)")->capture_default_str();
+  sub->add_option("--integrator", c.integrator, "predictor-corrector | symplectic")->capture_default_str();
+  sub->add_option("--cfl", c.cfl, "Courant number")->capture_default_str();
+  sub->add_option("--boundary-layers", c.boundary_layers, "dynamic boundary layers (1 .. ceil(2h/dx))")
+      ->capture_default_str();
+  sub->add_option("--initial-tilt", c.initial_tilt, "initial first-mode wall amplitude A, m (free decay)")
+      ->capture_default_str();
+  sub->add_option("--threads", c.threads, "threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--out", c.out_dir, "output folder")->capture_default_str();
+  sub->add_flag("--resume", c.resume, "continue from DIR/checkpoint.bin");
+  sub->add_option("--checkpoint-minutes", c.checkpoint_minutes, "wall minutes between checkpoints")
+      ->capture_default_str();
+  sub->add_flag("--quiet", c.quiet, "no progress line");
+  sub->add_flag("--count-only", args->count_only,
+                "print particle counts and the memory estimate, do not run");
+  sub->add_flag("--paper-counts", args->paper_counts,
+                "print the paper's four tanks' particle counts at dx = 0.05 m");
+  sub->callback([args] { run_simulate(*args); });
+}
+
 }  // namespace slosh::app

@@ -1,0 +1,24 @@
+#pragma once
+// Timing entry point for bench/sph: sets a case up (no files written), takes `steps` time steps and reports
+// the work done. Tests never call this; speed is measured by the benchmark program only.
+#include <cstdint>
+
+#include "slosh/solver/simulation.hpp"
+
+namespace slosh::solver {
+
+struct BenchReport {
+  ParticleCounts particles;
+  int steps = 0;
+  double wall_s = 0.0;                ///< wall time of the timed steps (setup excluded)
+  double simulated_s = 0.0;           ///< simulated time covered by the timed steps
+  double pairs_per_evaluation = 0.0;  ///< pairs closer than 2h, counted from both sides, per rate evaluation
+  int evaluations_per_step = 2;       ///< rate evaluations per step (2 for both integrators)
+  double bytes_per_particle = 0.0;    ///< measured from the allocated arrays
+  int threads = 0;
+};
+
+/// Runs `steps` steps of `config` (after one untimed warm-up step) in memory.
+BenchReport run_benchmark(const SimulationConfig& config, int steps);
+
+}  // namespace slosh::solver

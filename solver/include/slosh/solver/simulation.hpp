@@ -1,0 +1,170 @@
+#pragma once
+// Public API of slosh::solver: weakly-compressible SPH (WCSPH, SPHysics lineage, design solver.md) for a
+// rigid box or vertical cylinder under a horizontal ground acceleration, solved in the tank frame.
+// Keep this header stable: the pipeline codes against it.
+//
+// Example:
+//   slosh::solver::SimulationConfig cfg;
+//   cfg.tank = slosh::Tank::parse("box:L=3,B=3,H=3");
+//   cfg.fill = 2.0;
+//   cfg.excitation = slosh::solver::Excitation::parse("harmonic:a0=0.02g,f=0.4");
+//   cfg.out_dir = "out/box";
+//   auto summary = slosh::solver::run_simulation(cfg);   // writes out/box/probes.csv, run.json, ...
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "slosh/common/tank.hpp"
+#include "slosh/common/time_series.hpp"
+#include "slosh/common/units.hpp"
+
+namespace slosh::solver {
+
+/// The horizontal ground acceleration a_g(t) along x (m/s^2), t measured from the start of the motion
+/// (the solver evaluates at(t_sim + SimulationConfig::start)).
+struct Excitation {
+  enum class Kind { None, Harmonic, Record };
+  Kind kind = Kind::None;
+  double a0 = 0.0;         ///< harmonic amplitude, m/s^2 (a_g = a0 sin(2 pi f t), from rest)
+  double frequency = 0.0;  ///< harmonic frequency, Hz
+  TimeSeries record;  ///< Record: acceleration in m/s^2, already scaled; a_g(t) = record.at(record.t0 + t)
+  std::string label = "none";  ///< for run.json (file name, "harmonic:a0=..,f=..")
+
+  static Excitation none();
+  static Excitation harmonic(double a0_m_s2, double frequency_hz);
+  /// `accel` in m/s^2 (TimeSeries.units is not converted: scale it before).
+  static Excitation from_record(TimeSeries accel, std::string label);
+  /// "none" or "harmonic:a0=0.02g,f=0.4" (a0 takes unit suffixes: g, m/s2, gal). Anything else
+  /// throws InputError (records are read by the caller: solver/ knows no record formats).
+  static Excitation parse(std::string_view text);
+
+  /// a_g at motion time t (s), m/s^2 (0 outside a record).
+  double at(double t) const;
+  /// Peak |a_g| over motion times [t0, t1] (records: over the samples in it), m/s^2.
+  double peak(double t0, double t1) const;
+};
+
+/// Every option of `slosh simulate`; defaults are the paper's (SPHysics) settings. Call validate().
+struct SimulationConfig {
+  // --- problem
+  Tank tank;                  ///< default box:L=3,B=3,H=3
+  double fill = 2.0;          ///< still-water depth D, m
+  int dim = 3;                ///< 3, or 2 (the x-z slice of a box; forces and masses then per metre of width)
+  Excitation excitation;      ///< default none
+  double initial_tilt = 0.0;  ///< wall amplitude A (m) of an initial first-mode surface, released from rest
+
+  // --- resolution and time
+  double dx = 0.05;         ///< initial particle spacing, m
+  double duration = 20.0;   ///< simulated time, s
+  double start = 0.0;       ///< time offset into the motion, s (simulated t = 0 is motion time start)
+  double output_dt = 0.01;  ///< probe interval, s
+  double vtk_dt = 0.0;      ///< VTK particle snapshot interval, s (0 = off)
+  std::vector<double> pressure_times;  ///< wall pressure profiles written at these times, s
+  double pressure_series_dt = 0.1;     ///< low-rate wall pressure time series interval, s (0 = off)
+
+  // --- formulation (solver.md section 1)
+  std::string kernel =
+      "cubic-spline";         ///< "cubic-spline" (Monaghan & Lattanzio 1985) | "wendland-c2" (Wendland 1995)
+  double coefh = 0.92;        ///< h = coefh * sqrt(dim) * dx (SPHysics convention, 2D and 3D)
+  double coefsound = 35.0;    ///< c0 = coefsound * sqrt(g D)
+  double rho0 = 1000.0;       ///< reference density, kg/m^3
+  double gamma = 7.0;         ///< Tait exponent
+  double gravity = kGravity;  ///< m/s^2, along -z
+  std::string viscosity =
+      "artificial";    ///< "artificial" (Monaghan 1992, alpha) | "laminar" (Lo & Shao 2002, nu)
+  double alpha = 0.1;  ///< artificial viscosity coefficient
+  double nu = 1.0e-6;  ///< kinematic viscosity for "laminar", m^2/s
+  std::string viscosity_sound_speed = "local";  ///< "local" c = c0 (rho/rho0)^3 (SPHysics) | "constant" c0
+  double delta = 0.0;      ///< density diffusion coefficient (delta-SPH, Molteni & Colagrossi 2009); 0 = off
+  int shepard_every = 30;  ///< Shepard density filter every N steps; 0 = off
+  double xsph = 0.5;       ///< XSPH epsilon (Monaghan 1989); 0 = off
+  std::string tensile =
+      "auto";  ///< tensile correction (Monaghan 2000): "auto" (on with cubic-spline) | "on" | "off"
+  std::string integrator = "predictor-corrector";  ///< "predictor-corrector" (Monaghan 1989) | "symplectic"
+  double cfl = 0.2;                                ///< Courant number of the variable time step
+  double first_dt = 5.0e-5;                        ///< first time step, s
+  int boundary_layers = 2;  ///< dynamic boundary layers (Crespo et al. 2007); 1 .. ceil(2h/dx)
+
+  // --- execution and output
+  int threads = 0;  ///< 0 = all cores
+  std::filesystem::path out_dir = "sph-out";
+  bool resume = false;               ///< continue from out_dir/checkpoint.bin
+  double checkpoint_minutes = 10.0;  ///< wall-clock interval between checkpoints (also one at the end)
+  bool quiet = false;                ///< no progress output (the library itself never prints; the CLI does)
+  bool track_displacement = false;   ///< keep initial positions; health.csv then reports the max displacement
+  double max_memory_fraction = 0.8;  ///< refuse runs whose estimate exceeds this fraction of physical memory
+
+  /// Throws InputError naming the field ("dx: must be positive ...").
+  void validate() const;
+  /// The smoothing length h, m.
+  double smoothing_length() const;
+  /// Reference sound speed c0 = coefsound sqrt(g D), m/s.
+  double sound_speed() const;
+};
+
+struct ParticleCounts {
+  std::size_t fluid = 0;
+  std::size_t boundary = 0;
+  std::size_t total() const { return fluid + boundary; }
+};
+
+/// Particle counts without running or allocating the particle arrays (validates the config).
+ParticleCounts count_particles(const SimulationConfig& config);
+
+struct MemoryEstimate {
+  ParticleCounts particles;
+  std::size_t bytes = 0;  ///< particle arrays + cell grid
+  double bytes_per_particle = 0.0;
+  std::size_t physical_bytes = 0;  ///< this machine's physical memory (sysconf), 0 if unknown
+};
+MemoryEstimate estimate(const SimulationConfig& config);
+
+/// Reported to the progress callback after every time step.
+struct Progress {
+  double t = 0.0;           ///< simulated time, s
+  double duration = 0.0;    ///< simulated time at the end, s
+  std::uint64_t steps = 0;  ///< time steps taken (including those before a resume)
+  double wall_s = 0.0;      ///< wall seconds of this process's run so far
+};
+using ProgressFn = std::function<void(const Progress&)>;
+
+/// Completed: reached `duration`. Interrupted: the cancel flag was set; a checkpoint was written and the run
+/// can be continued with resume = true (no exception is thrown for an interruption).
+enum class RunStatus { Completed, Interrupted };
+std::string to_string(RunStatus s);
+
+struct RunSummary {
+  RunStatus status = RunStatus::Completed;
+  ParticleCounts particles;
+  std::uint64_t steps = 0;  ///< total time steps (including those before a resume)
+  double t_end = 0.0;       ///< simulated time reached, s
+  double wall_s = 0.0;      ///< wall seconds of this process's run
+  bool resumed = false;
+  // Peaks over the probes written by this run and any resumed part (from probes.csv).
+  double eta_max_m = 0.0;         ///< max over both walls of eta (run-up), m
+  double eta_abs_max_m = 0.0;     ///< max |eta| over both walls, m
+  double roof_force_max_N = 0.0;  ///< max upward roof force, N (N/m in 2D)
+  double base_shear_abs_max_N = 0.0;
+  double base_moment_abs_max_Nm = 0.0;
+  double ke_max_J_per_kg = 0.0;
+  double dt_min_s = 0.0;
+  std::filesystem::path probes_csv, run_json, checkpoint, health_csv, pressure_series_csv, vtk_dir;
+  std::vector<std::filesystem::path> pressure_profiles;
+};
+
+/// Runs (or resumes) a simulation and writes into config.out_dir:
+///   probes.csv
+///   t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,base_moment_Nm,mass_kg,dt_s
+///   health.csv, pressure_tT.TTT.csv, pressure_series.csv, vtk/*.vtp (+ particles.pvd), run.json,
+///   checkpoint.bin
+/// Throws InputError (bad config, not enough memory), IoError, NumericalError (instability: names the time,
+/// particle and quantity; the last good checkpoint and the probes written so far are kept).
+RunSummary run_simulation(const SimulationConfig& config, const ProgressFn& progress = {},
+                          std::atomic<bool>* cancel = nullptr);
+
+}  // namespace slosh::solver

@@ -1,0 +1,104 @@
+// Binary checkpoint: magic, dimension, physics fingerprint, scalars, bookkeeping, particle arrays.
+#include "checkpoint.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "slosh/common/io.hpp"
+
+namespace slosh::solver::detail {
+
+namespace {
+constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '1'};
+
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+void put_array(std::ostream& o, const std::vector<T>& v, std::size_t n) {
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+
+struct Reader {
+  std::ifstream in;
+  std::filesystem::path path;
+  template <class T>
+  T get() {
+    T v{};
+    in.read(reinterpret_cast<char*>(&v), sizeof(T));
+    if (!in) throw InputError(where(path.string(), 0, "checkpoint is truncated or damaged"));
+    return v;
+  }
+  template <class T>
+  void get_array(std::vector<T>& v, std::size_t n) {
+    in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+    if (!in) throw InputError(where(path.string(), 0, "checkpoint is truncated or damaged"));
+  }
+};
+}  // namespace
+
+template <int D>
+void save_checkpoint(const std::filesystem::path& path, const Sim<D>& s, const Bookkeeping& bk,
+                     const std::string& fingerprint) {
+  write_file_atomic(
+      path,
+      [&](std::ostream& o) {
+        o.write(kMagic, 8);
+        put(o, static_cast<std::uint32_t>(D));
+        put(o, static_cast<std::uint64_t>(fingerprint.size()));
+        o.write(fingerprint.data(), static_cast<std::streamsize>(fingerprint.size()));
+        put(o, s.t), put(o, s.dt), put(o, s.step), put(o, s.thermal), put(o, s.bad_since);
+        put(o, bk);
+        put(o, static_cast<std::uint64_t>(s.f.n)), put(o, static_cast<std::uint64_t>(s.bd.n));
+        for (int d = 0; d < D; ++d) put_array(o, s.f.x[d], s.f.n), put_array(o, s.f.v[d], s.f.n);
+        if (s.cfg.track_displacement)
+          for (int d = 0; d < D; ++d) put_array(o, s.f.xi[d], s.f.n);
+        put_array(o, s.f.rho, s.f.n);
+        put_array(o, s.f.id, s.f.n);
+        put_array(o, s.bd.rho, s.bd.n);
+      },
+      true);
+}
+
+template <int D>
+void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& bk,
+                     const std::string& fingerprint) {
+  Reader r{std::ifstream(path, std::ios::binary), path};
+  if (!r.in) throw InputError(where(path.string(), 0, "--resume: no checkpoint to resume from"));
+  char magic[8];
+  r.in.read(magic, 8);
+  if (!r.in || std::memcmp(magic, kMagic, 8) != 0)
+    throw InputError(where(path.string(), 0, "not a slosh checkpoint"));
+  if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(D))
+    throw InputError(where(path.string(), 0, "checkpoint has a different dimension"));
+  std::string fp(r.get<std::uint64_t>(), '\0');
+  r.in.read(fp.data(), static_cast<std::streamsize>(fp.size()));
+  if (!r.in || fp != fingerprint)
+    throw InputError(
+        where(path.string(), 0,
+              "checkpoint is from a run with different physics or motion (change only --duration, "
+              "--threads, --vtk-dt, --pressure-times or --checkpoint-minutes when resuming)"));
+  s.t = r.get<double>(), s.dt = r.get<double>(), s.step = r.get<std::uint64_t>();
+  s.thermal = r.get<double>(), s.bad_since = r.get<double>();
+  bk = r.get<Bookkeeping>();
+  const auto nf = r.get<std::uint64_t>(), nb = r.get<std::uint64_t>();
+  if (nf != s.f.n || nb != s.bd.n)
+    throw InputError(where(path.string(), 0, "checkpoint particle counts differ"));
+  for (int d = 0; d < D; ++d) r.get_array(s.f.x[d], nf), r.get_array(s.f.v[d], nf);
+  if (s.cfg.track_displacement)
+    for (int d = 0; d < D; ++d) r.get_array(s.f.xi[d], nf);
+  r.get_array(s.f.rho, nf);
+  r.get_array(s.f.id, nf);
+  r.get_array(s.bd.rho, nb);
+}
+
+template void save_checkpoint<2>(const std::filesystem::path&, const Sim<2>&, const Bookkeeping&,
+                                 const std::string&);
+template void save_checkpoint<3>(const std::filesystem::path&, const Sim<3>&, const Bookkeeping&,
+                                 const std::string&);
+template void load_checkpoint<2>(const std::filesystem::path&, Sim<2>&, Bookkeeping&, const std::string&);
+template void load_checkpoint<3>(const std::filesystem::path&, Sim<3>&, Bookkeeping&, const std::string&);
+
+}  // namespace slosh::solver::detail

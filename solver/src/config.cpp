@@ -1,0 +1,161 @@
+// SimulationConfig::validate and the Excitation value type.
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "slosh/common/error.hpp"
+#include "slosh/common/units.hpp"
+#include "slosh/solver/kernel.hpp"
+#include "slosh/solver/simulation.hpp"
+
+namespace slosh::solver {
+
+Excitation Excitation::none() { return Excitation{}; }
+
+Excitation Excitation::harmonic(double a0_m_s2, double frequency_hz) {
+  Excitation e;
+  e.kind = Kind::Harmonic;
+  e.a0 = a0_m_s2;
+  e.frequency = frequency_hz;
+  e.label = fmt::format("harmonic:a0={}m/s2,f={}", a0_m_s2, frequency_hz);
+  return e;
+}
+
+Excitation Excitation::from_record(TimeSeries accel, std::string label) {
+  Excitation e;
+  e.kind = Kind::Record;
+  e.record = std::move(accel);
+  e.label = std::move(label);
+  return e;
+}
+
+Excitation Excitation::parse(std::string_view text) {
+  if (text == "none") return none();
+  const std::string_view prefix = "harmonic:";
+  if (text.substr(0, prefix.size()) != prefix)
+    throw InputError(
+        fmt::format("motion '{}': expected a record file, 'none' or 'harmonic:a0=0.02g,f=0.4'", text));
+  std::map<std::string, std::string> kv;
+  std::string_view rest = text.substr(prefix.size());
+  while (!rest.empty()) {
+    const auto comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+    const auto eq = item.find('=');
+    if (eq == std::string_view::npos)
+      throw InputError(fmt::format("motion '{}': '{}' is not KEY=VALUE", text, item));
+    kv[std::string(item.substr(0, eq))] = std::string(item.substr(eq + 1));
+  }
+  if (!kv.count("a0") || !kv.count("f"))
+    throw InputError(fmt::format("motion '{}': harmonic needs a0= and f=", text));
+  const double a0 = parse_acceleration(kv["a0"]);
+  char* end = nullptr;
+  const double f = std::strtod(kv["f"].c_str(), &end);
+  if (kv["f"].empty() || *end != '\0' || !(f > 0.0) || !std::isfinite(f))
+    throw InputError(fmt::format("motion '{}': f must be a positive frequency in Hz", text));
+  for (const auto& [k, v] : kv)
+    if (k != "a0" && k != "f")
+      throw InputError(fmt::format("motion '{}': unknown key '{}' (a0, f)", text, k));
+  Excitation e = harmonic(a0, f);
+  e.label = std::string(text);
+  return e;
+}
+
+double Excitation::at(double t) const {
+  switch (kind) {
+    case Kind::None:
+      return 0.0;
+    case Kind::Harmonic:
+      return a0 * std::sin(2.0 * kPi * frequency * t);
+    case Kind::Record:
+      return record.at(record.t0 + t);
+  }
+  return 0.0;
+}
+
+double Excitation::peak(double t0, double t1) const {
+  switch (kind) {
+    case Kind::None:
+      return 0.0;
+    case Kind::Harmonic:
+      return std::abs(a0);
+    case Kind::Record: {
+      double m = 0.0;
+      for (std::size_t i = 0; i < record.size(); ++i) {
+        const double t = record.time(i) - record.t0;
+        if (t >= t0 && t <= t1) m = std::max(m, std::abs(record.values[i]));
+      }
+      return m;
+    }
+  }
+  return 0.0;
+}
+
+std::string to_string(RunStatus s) { return s == RunStatus::Completed ? "completed" : "interrupted"; }
+
+double SimulationConfig::smoothing_length() const { return coefh * std::sqrt(static_cast<double>(dim)) * dx; }
+
+double SimulationConfig::sound_speed() const { return coefsound * std::sqrt(gravity * fill); }
+
+namespace {
+void require(bool ok, const char* field, const std::string& what) {
+  if (!ok) throw InputError(fmt::format("{}: {}", field, what));
+}
+bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
+}  // namespace
+
+void SimulationConfig::validate() const {
+  tank.validate();
+  require(std::isfinite(fill), "fill", "must be a number");
+  tank.validate_fill(fill);
+  require(dim == 2 || dim == 3, "dim", fmt::format("must be 2 or 3, got {}", dim));
+  require(dim == 3 || tank.is_box(), "dim", "2D is the x-z slice of a box; a cylinder needs dim 3");
+  require(finite_pos(dx), "dx", "must be a positive spacing in m");
+  require(fill / dx >= 4.0, "dx",
+          fmt::format("{} m is too coarse for fill {} m (need at least 4 layers)", dx, fill));
+  require(tank.half_extent_x() * 2.0 / dx >= 8.0, "dx",
+          "too coarse for the tank (need at least 8 particles across)");
+  require(finite_pos(duration), "duration", "must be positive, s");
+  require(std::isfinite(start) && start >= 0.0, "start", "must be >= 0 s");
+  require(finite_pos(output_dt), "output_dt", "must be positive, s");
+  require(std::isfinite(vtk_dt) && vtk_dt >= 0.0, "vtk_dt", "must be >= 0 s (0 = off)");
+  require(std::isfinite(pressure_series_dt) && pressure_series_dt >= 0.0, "pressure_series_dt",
+          "must be >= 0 s");
+  for (double t : pressure_times)
+    require(std::isfinite(t) && t >= 0.0 && t <= duration, "pressure_times",
+            fmt::format("{} s is outside [0, duration = {} s]", t, duration));
+  parse_kernel(kernel);
+  require(finite_pos(coefh) && coefh >= 0.5 && coefh <= 3.0, "coefh", "must be in [0.5, 3]");
+  require(finite_pos(coefsound), "coefsound", "must be positive");
+  require(finite_pos(rho0), "rho0", "must be positive, kg/m^3");
+  require(finite_pos(gamma), "gamma", "must be positive");
+  require(finite_pos(gravity), "gravity", "must be positive, m/s^2");
+  require(viscosity == "artificial" || viscosity == "laminar", "viscosity",
+          "must be 'artificial' or 'laminar'");
+  require(std::isfinite(alpha) && alpha >= 0.0, "alpha", "must be >= 0");
+  require(std::isfinite(nu) && nu >= 0.0, "nu", "must be >= 0, m^2/s");
+  require(viscosity_sound_speed == "local" || viscosity_sound_speed == "constant", "viscosity_sound_speed",
+          "must be 'local' or 'constant'");
+  require(std::isfinite(delta) && delta >= 0.0 && delta <= 1.0, "delta", "must be in [0, 1] (0 = off)");
+  require(shepard_every >= 0, "shepard_every", "must be >= 0 (0 = off)");
+  require(std::isfinite(xsph) && xsph >= 0.0 && xsph <= 1.0, "xsph", "must be in [0, 1]");
+  require(tensile == "auto" || tensile == "on" || tensile == "off", "tensile", "must be auto, on or off");
+  require(integrator == "predictor-corrector" || integrator == "symplectic", "integrator",
+          "must be 'predictor-corrector' or 'symplectic'");
+  require(finite_pos(cfl) && cfl <= 1.0, "cfl", "must be in (0, 1]");
+  require(finite_pos(first_dt), "first_dt", "must be positive, s");
+  const int max_layers = static_cast<int>(std::ceil(2.0 * smoothing_length() / dx - 1e-9));
+  require(boundary_layers >= 1 && boundary_layers <= max_layers, "boundary_layers",
+          fmt::format("must be in [1, ceil(2h/dx) = {}]", max_layers));
+  require(std::isfinite(initial_tilt) && std::abs(initial_tilt) < 0.5 * fill &&
+              std::abs(initial_tilt) < tank.height - fill,
+          "initial_tilt", "must be smaller than half the fill and than the freeboard");
+  require(threads >= 0, "threads", "must be >= 0 (0 = all cores)");
+  require(std::isfinite(checkpoint_minutes) && checkpoint_minutes >= 0.0, "checkpoint_minutes",
+          "must be >= 0");
+  require(max_memory_fraction > 0.0 && max_memory_fraction <= 1.0, "max_memory_fraction",
+          "must be in (0, 1]");
+  require(!out_dir.empty(), "out_dir", "must not be empty");
+}
+
+}  // namespace slosh::solver

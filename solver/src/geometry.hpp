@@ -1,0 +1,103 @@
+#pragma once
+// Particle placement (solver.md section 2): one lattice of spacing dx for the liquid, boundary particles
+// outside the inner surface in n_layers layers; cylinder walls on smooth rings. The inner surface lies half
+// way between the outermost liquid layer and the innermost boundary layer.
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "slosh/solver/simulation.hpp"
+
+namespace slosh::solver::detail {
+
+/// Boundary particle kinds (for the force probes).
+enum BoundaryType : std::uint8_t { kBottom = 0, kWall = 1, kRoof = 2 };
+
+/// The tank as the particles represent it (box sides rounded to whole multiples of dx).
+struct TankModel {
+  bool box = true;
+  double half_x = 1.5, half_y = 1.5;  ///< box: inner half sizes, m (cylinder: radius)
+  double radius = 0.0;
+  double height = 3.0;                            ///< inner roof height, m (multiple of dx)
+  double depth = 2.0;                             ///< still-water depth, m (multiple of dx)
+  int nx = 0, ny = 0, nz_fluid = 0, nz_tank = 0;  ///< lattice counts inside
+  double dx = 0.05;
+  double probe_x = 1.4;  ///< |x| of the wall probe lines (one h inside the inner surface)
+};
+
+TankModel tank_model(const SimulationConfig& c);
+
+/// First zero of J1' (lambda_1 = 1.8411837813...), by bisection on J1'(x) = J0(x) - J1(x)/x.
+double bessel_j1_prime_zero();
+
+/// Initial first-mode surface elevation at plan position (x, y) for wall amplitude A (solver.md / issue 4).
+double initial_eta(const TankModel& m, double amplitude, double x, double y);
+
+/// Calls fluid(pos) for each liquid particle and boundary(pos, type) for each boundary particle, in a fixed
+/// order. pos is {x, z} in 2D and {x, y, z} in 3D. The initial tilt stretches each liquid column.
+template <int D, class Fluid, class Boundary>
+void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& fluid, Boundary&& boundary) {
+  const double dx = m.dx;
+  const int nl = c.boundary_layers;
+  auto stretch = [&](double x, double y, double z) {
+    const double eta = initial_eta(m, c.initial_tilt, x, y);
+    return z * (m.depth + eta) / m.depth;
+  };
+  auto zc = [&](int k) { return (k + 0.5) * dx; };
+  if constexpr (D == 2) {
+    for (int k = -nl; k < m.nz_tank + nl; ++k)
+      for (int i = -nl; i < m.nx + nl; ++i) {
+        const double x = (i + 0.5) * dx - m.half_x;
+        const bool inside_x = i >= 0 && i < m.nx;
+        if (inside_x && k >= 0 && k < m.nz_tank) {
+          if (k < m.nz_fluid) fluid(std::array<double, 2>{x, stretch(x, 0.0, zc(k))});
+          continue;
+        }
+        const std::uint8_t type = k < 0 ? kBottom : (k >= m.nz_tank ? kRoof : kWall);
+        boundary(std::array<double, 2>{x, zc(k)}, type);
+      }
+  } else if (m.box) {
+    for (int k = -nl; k < m.nz_tank + nl; ++k)
+      for (int j = -nl; j < m.ny + nl; ++j)
+        for (int i = -nl; i < m.nx + nl; ++i) {
+          const double x = (i + 0.5) * dx - m.half_x, y = (j + 0.5) * dx - m.half_y;
+          const bool inside = i >= 0 && i < m.nx && j >= 0 && j < m.ny;
+          if (inside && k >= 0 && k < m.nz_tank) {
+            if (k < m.nz_fluid) fluid(std::array<double, 3>{x, y, stretch(x, y, zc(k))});
+            continue;
+          }
+          const std::uint8_t type = k < 0 ? kBottom : (k >= m.nz_tank ? kRoof : kWall);
+          boundary(std::array<double, 3>{x, y, zc(k)}, type);
+        }
+  } else {
+    // Cylinder: lattice points (i + 1/2) dx in plan; liquid at r <= R - dx/2 (the paper's Cartesian
+    // arrangement); bottom and roof discs on the lattice out to R + n_layers dx; walls on rings.
+    const double R = m.radius;
+    const int n = static_cast<int>(std::ceil((R + nl * dx) / dx)) + 1;
+    const double r_liquid = R - 0.5 * dx, r_disc = R + nl * dx;
+    for (int k = -nl; k < m.nz_tank + nl; ++k) {
+      const bool disc = k < 0 || k >= m.nz_tank;
+      for (int j = -n; j < n; ++j)
+        for (int i = -n; i < n; ++i) {
+          const double x = (i + 0.5) * dx, y = (j + 0.5) * dx, r = std::hypot(x, y);
+          if (disc && r <= r_disc)
+            boundary(std::array<double, 3>{x, y, zc(k)}, k < 0 ? kBottom : kRoof);
+          else if (!disc && k < m.nz_fluid && r <= r_liquid)
+            fluid(std::array<double, 3>{x, y, stretch(x, y, zc(k))});
+        }
+      if (disc) continue;
+      for (int layer = 0; layer < nl; ++layer) {
+        const double rr = R + (layer + 0.5) * dx;
+        const int count = static_cast<int>(std::lround(2.0 * kPi * rr / dx));
+        // Alternate layers are rotated by half a spacing so the two rings interlock.
+        const double offset = (layer % 2) * 0.5;
+        for (int q = 0; q < count; ++q) {
+          const double th = 2.0 * kPi * (q + offset) / count;
+          boundary(std::array<double, 3>{rr * std::cos(th), rr * std::sin(th), zc(k)}, kWall);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace slosh::solver::detail

@@ -1,0 +1,156 @@
+#pragma once
+// Particle storage (structure of arrays) and the cell grid (solver.md section 5). Liquid particles are
+// counting-sorted by cell at every step; boundary particles never move and are sorted once. The grid's cell
+// side is 2h plus a skin, so a stale sort stays valid while every particle moved less than skin/2.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace slosh::solver::detail {
+
+/// Lanes of the pair loop: arrays are padded by this many entries so a lane block may read past a range.
+inline constexpr std::size_t kLanes = 8;
+/// Position of padding entries: far from everything (finite, so r^2 stays finite).
+inline constexpr double kFar = 1.0e10;
+
+template <int D>
+using Vec = std::array<double, D>;
+
+/// Liquid particles. x0/v0/rho0 hold the state at the start of the step (both integrators need it);
+/// a, drho and u (= v + XSPH correction, the position rate) are the rates of the last evaluation;
+/// pr = P/rho^2 and cs = the sound speed used in the viscosity (per evaluation, from the equation of state).
+template <int D>
+struct Fluid {
+  std::size_t n = 0;
+  std::array<std::vector<double>, D> x, v, x0, v0, a, u, xi;  // xi: initial positions (optional)
+  std::vector<double> rho, rho0, drho, pr, cs;
+  std::vector<std::uint32_t> id;
+  void resize(std::size_t count, bool track) {
+    n = count;
+    const std::size_t np = count + kLanes;
+    for (int d = 0; d < D; ++d) {
+      x[d].assign(np, kFar);
+      for (auto* w : {&v[d], &x0[d], &v0[d], &a[d], &u[d]}) w->assign(np, 0.0);
+      xi[d].assign(track ? np : 0, 0.0);
+    }
+    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) w->assign(np, 1.0);
+    id.assign(np, 0);
+  }
+  std::size_t bytes() const {
+    std::size_t b = id.capacity() * sizeof(std::uint32_t);
+    for (int d = 0; d < D; ++d)
+      for (auto* w : {&x[d], &v[d], &x0[d], &v0[d], &a[d], &u[d], &xi[d]})
+        b += w->capacity() * sizeof(double);
+    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) b += w->capacity() * sizeof(double);
+    return b;
+  }
+};
+
+/// Boundary particles: fixed in the tank frame (dynamic boundary condition, Crespo et al. 2007).
+template <int D>
+struct Boundary {
+  std::size_t n = 0;
+  std::array<std::vector<double>, D> x;
+  std::vector<double> rho, rho0, drho, pr, cs;
+  std::vector<std::uint8_t> type;
+  std::vector<std::uint32_t> id;
+  void resize(std::size_t count) {
+    n = count;
+    const std::size_t np = count + kLanes;
+    for (int d = 0; d < D; ++d) x[d].assign(np, kFar);
+    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) w->assign(np, 1.0);
+    type.assign(np, 0);
+    id.assign(np, 0);
+  }
+  std::size_t bytes() const {
+    std::size_t b = type.capacity() + id.capacity() * sizeof(std::uint32_t);
+    for (int d = 0; d < D; ++d) b += x[d].capacity() * sizeof(double);
+    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) b += w->capacity() * sizeof(double);
+    return b;
+  }
+};
+
+/// Uniform cell grid over the tank's bounding box (with one empty cell of margin on every side, so the
+/// neighbour rows of any occupied cell need no clamping).
+template <int D>
+struct Grid {
+  Vec<D> lo{};
+  double cell = 1.0, inv_cell = 1.0;
+  std::array<int, D> n{};
+  std::size_t ncells = 0;
+  std::vector<std::uint32_t> fstart, bstart;    ///< first particle of each cell (size ncells + 1)
+  std::vector<std::uint32_t> key, perm, count;  ///< sort scratch
+  std::vector<double> scratch;
+  double disp = 0.0;   ///< bound on the displacement of any liquid particle since the last sort, m
+  double disp0 = 0.0;  ///< the same for the start-of-step positions x0
+  double skin = 0.0;
+
+  void setup(const Vec<D>& lower, const Vec<D>& upper, double side, double skin_) {
+    cell = side;
+    inv_cell = 1.0 / side;
+    skin = skin_;
+    ncells = 1;
+    for (int d = 0; d < D; ++d) {
+      lo[d] = lower[d] - 1.5 * side;
+      n[d] = static_cast<int>(std::ceil((upper[d] - lo[d]) * inv_cell)) + 2;
+      ncells *= static_cast<std::size_t>(n[d]);
+    }
+    fstart.assign(ncells + 1, 0);
+    bstart.assign(ncells + 1, 0);
+    count.assign(ncells + 1, 0);
+  }
+  /// Integer cell coordinate along d (not clamped).
+  int coord(double p, int d) const { return static_cast<int>(std::floor((p - lo[d]) * inv_cell)); }
+  bool interior(const std::array<int, D>& c) const {
+    for (int d = 0; d < D; ++d)
+      if (c[d] < 1 || c[d] > n[d] - 2) return false;
+    return true;
+  }
+  std::size_t linear(const std::array<int, D>& c) const {
+    if constexpr (D == 2)
+      return static_cast<std::size_t>(c[1]) * n[0] + c[0];
+    else
+      return (static_cast<std::size_t>(c[2]) * n[1] + c[1]) * n[0] + c[0];
+  }
+  std::array<int, D> unlinear(std::size_t i) const {
+    std::array<int, D> c{};
+    c[0] = static_cast<int>(i % n[0]);
+    if constexpr (D == 2)
+      c[1] = static_cast<int>(i / n[0]);
+    else {
+      c[1] = static_cast<int>((i / n[0]) % n[1]);
+      c[2] = static_cast<int>(i / (static_cast<std::size_t>(n[0]) * n[1]));
+    }
+    return c;
+  }
+  /// The rows of neighbour cells of cell c: [first, last] linear cell indices, contiguous along x.
+  static constexpr int kRows = D == 2 ? 3 : 9;
+  void rows(const std::array<int, D>& c, std::array<std::size_t, 2 * kRows>& out) const {
+    int r = 0;
+    if constexpr (D == 2) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        const std::size_t base = static_cast<std::size_t>(c[1] + dz) * n[0];
+        out[2 * r] = base + c[0] - 1;
+        out[2 * r + 1] = base + c[0] + 1;
+        ++r;
+      }
+    } else {
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy) {
+          const std::size_t base = (static_cast<std::size_t>(c[2] + dz) * n[1] + (c[1] + dy)) * n[0];
+          out[2 * r] = base + c[0] - 1;
+          out[2 * r + 1] = base + c[0] + 1;
+          ++r;
+        }
+    }
+  }
+  std::size_t bytes() const {
+    return (fstart.capacity() + bstart.capacity() + key.capacity() + perm.capacity() + count.capacity()) *
+               sizeof(std::uint32_t) +
+           scratch.capacity() * sizeof(double);
+  }
+};
+
+}  // namespace slosh::solver::detail

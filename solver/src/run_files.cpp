@@ -1,0 +1,182 @@
+// Output schedule and run directory of one simulation.
+#include "run_files.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "output.hpp"
+#include "probes.hpp"
+#include "slosh/common/io.hpp"
+
+namespace slosh::solver::detail {
+
+namespace fs = std::filesystem;
+
+RunFiles::RunFiles(const SimulationConfig& cfg, const TankModel& model) : cfg_(cfg), model_(model) {
+  dir = cfg.out_dir;
+  probes = dir / "probes.csv";
+  health = dir / "health.csv";
+  series = dir / "pressure_series.csv";
+  checkpoint = dir / "checkpoint.bin";
+  run_json = dir / "run.json";
+  vtk_dir = dir / "vtk";
+  ptimes_ = cfg.pressure_times;
+  std::sort(ptimes_.begin(), ptimes_.end());
+  ptimes_.erase(std::unique(ptimes_.begin(), ptimes_.end()), ptimes_.end());
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
+  if (cfg.vtk_dt > 0.0) fs::create_directories(vtk_dir, ec);
+}
+
+void RunFiles::start() {
+  auto open = [&](std::ofstream& o, const fs::path& p, const std::string& header) {
+    o.open(p, std::ios::trunc);
+    if (!o) throw IoError(fmt::format("{}: cannot open for writing", p.string()));
+    o << header;
+  };
+  open(probes_out_, probes, probes_header(cfg_, model_));
+  open(health_out_, health, health_header(cfg_));
+  if (cfg_.pressure_series_dt > 0.0) open(series_out_, series, series_header(cfg_, model_));
+}
+
+void RunFiles::reopen(const Bookkeeping& bk) {
+  auto open = [&](std::ofstream& o, const fs::path& p, std::uint64_t bytes) {
+    std::error_code ec;
+    if (!fs::exists(p) || fs::file_size(p, ec) < bytes)
+      throw InputError(where(p.string(), 0, "--resume: this file is shorter than at the checkpoint"));
+    fs::resize_file(p, bytes, ec);
+    if (ec) throw IoError(fmt::format("{}: cannot truncate to the checkpoint: {}", p.string(), ec.message()));
+    o.open(p, std::ios::app);
+    if (!o) throw IoError(fmt::format("{}: cannot open for appending", p.string()));
+  };
+  open(probes_out_, probes, bk.probes_bytes);
+  open(health_out_, health, bk.health_bytes);
+  if (cfg_.pressure_series_dt > 0.0) open(series_out_, series, bk.series_bytes);
+}
+
+double RunFiles::next_event(const Bookkeeping& bk) const {
+  double t = static_cast<double>(bk.next_out) * cfg_.output_dt;
+  if (cfg_.vtk_dt > 0.0) t = std::min(t, static_cast<double>(bk.next_vtk) * cfg_.vtk_dt);
+  if (cfg_.pressure_series_dt > 0.0)
+    t = std::min(t, static_cast<double>(bk.next_series) * cfg_.pressure_series_dt);
+  if (bk.next_pressure < ptimes_.size()) t = std::min(t, ptimes_[bk.next_pressure]);
+  return t;
+}
+
+fs::path RunFiles::profile_path(double t) const { return dir / fmt::format("pressure_t{:.3f}.csv", t); }
+fs::path RunFiles::vtk_path(std::uint64_t k) const {
+  return vtk_dir / fmt::format("particles_{:05d}.vtp", k);
+}
+
+template <int D>
+void RunFiles::write_due(Sim<D>& sim, Bookkeeping& bk, double ag) {
+  const double t = sim.t;
+  const double t_out = static_cast<double>(bk.next_out) * cfg_.output_dt;
+  const bool out = due(t, t_out);
+  const bool vtk = cfg_.vtk_dt > 0.0 && due(t, static_cast<double>(bk.next_vtk) * cfg_.vtk_dt);
+  const bool ser =
+      cfg_.pressure_series_dt > 0.0 && due(t, static_cast<double>(bk.next_series) * cfg_.pressure_series_dt);
+  const bool prof = bk.next_pressure < ptimes_.size() && due(t, ptimes_[bk.next_pressure]);
+  if (!out && !vtk && !ser && !prof) return;
+  HealthRow hr;
+  const ProbeRow row = measure<D>(sim, ag, hr);  // also brings the EOS and grid up to date
+  if (out) {
+    probes_out_ << probe_line(row);
+    health_out_ << health_line(t, hr);
+    ++bk.next_out;
+  }
+  if (ser || prof) {
+    const Profile p = wall_pressure<D>(sim);
+    if (ser) series_out_ << series_line(t, p), ++bk.next_series;
+    if (prof) write_profile(profile_path(ptimes_[bk.next_pressure]), t, cfg_, model_, p), ++bk.next_pressure;
+  }
+  if (vtk) {
+    write_vtp(vtk_path(bk.next_vtk), snapshot<D>(sim));
+    ++bk.next_vtk;
+    std::vector<std::pair<double, std::string>> list;
+    for (std::uint64_t k = 0; k < bk.next_vtk; ++k)
+      list.emplace_back(static_cast<double>(k) * cfg_.vtk_dt, vtk_path(k).filename().string());
+    write_pvd(vtk_dir / "particles.pvd", list);
+  }
+}
+
+void RunFiles::flush(Bookkeeping& bk) {
+  auto fl = [](std::ofstream& o, std::uint64_t& bytes, const fs::path& p) {
+    if (!o.is_open()) return;
+    o.flush();
+    if (!o) throw IoError(fmt::format("{}: write failed", p.string()));
+    bytes = static_cast<std::uint64_t>(o.tellp());
+  };
+  fl(probes_out_, bk.probes_bytes, probes);
+  fl(health_out_, bk.health_bytes, health);
+  fl(series_out_, bk.series_bytes, series);
+}
+
+void RunFiles::summarise(RunSummary& s) const {
+  s.probes_csv = probes, s.run_json = run_json, s.checkpoint = checkpoint, s.health_csv = health;
+  s.pressure_series_csv = cfg_.pressure_series_dt > 0.0 ? series : fs::path{};
+  s.vtk_dir = cfg_.vtk_dt > 0.0 ? vtk_dir : fs::path{};
+  for (double t : ptimes_)
+    if (fs::exists(profile_path(t))) s.pressure_profiles.push_back(profile_path(t));
+  // Peaks over the whole probes file (including the part before a resume).
+  s.dt_min_s = std::numeric_limits<double>::max();
+  for (const auto& line : read_lines(probes)) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string item;
+    while (std::getline(ss, item, ',')) v.push_back(std::strtod(item.c_str(), nullptr));
+    if (v.size() < 10) continue;
+    s.eta_max_m = std::max({s.eta_max_m, v[2], v[3]});
+    s.eta_abs_max_m = std::max({s.eta_abs_max_m, std::abs(v[2]), std::abs(v[3])});
+    s.ke_max_J_per_kg = std::max(s.ke_max_J_per_kg, v[4]);
+    s.roof_force_max_N = std::max(s.roof_force_max_N, v[5]);
+    s.base_shear_abs_max_N = std::max(s.base_shear_abs_max_N, std::abs(v[6]));
+    s.base_moment_abs_max_Nm = std::max(s.base_moment_abs_max_Nm, std::abs(v[7]));
+    s.dt_min_s = std::min(s.dt_min_s, v[9]);
+  }
+}
+
+template <int D>
+void RunFiles::write_run_json(const Sim<D>& sim, const RunSummary& s, const std::string& status, double wall,
+                              const std::string& message) const {
+  nlohmann::json j;
+  j["version"] = SLOSH_VERSION;
+  j["status"] = status;
+  if (!message.empty()) j["message"] = message;
+  j["config"] = config_json(cfg_);
+  j["particles"] = {{"liquid", sim.f.n}, {"boundary", sim.bd.n}, {"total", sim.f.n + sim.bd.n}};
+  j["model_tank"] = {{"half_length_x_m", model_.half_x}, {"half_width_y_m", model_.half_y},
+                     {"radius_m", model_.radius},        {"roof_m", model_.height},
+                     {"still_depth_m", model_.depth},    {"probe_x_m", model_.probe_x}};
+  j["particle_mass_kg"] = sim.p.mass;
+  j["steps"] = sim.step;
+  j["t_end_s"] = sim.t;
+  j["wall_s_this_process"] = wall;
+  j["resumed"] = s.resumed;
+  j["memory_bytes"] = sim.memory_bytes();
+  j["thermal_energy_J"] = sim.thermal;
+  j["peaks"] = {{"eta_max_m", s.eta_max_m},
+                {"eta_abs_max_m", s.eta_abs_max_m},
+                {"roof_force_max_N", s.roof_force_max_N},
+                {"base_shear_abs_max_N", s.base_shear_abs_max_N},
+                {"base_moment_abs_max_Nm", s.base_moment_abs_max_Nm},
+                {"ke_max_J_per_kg", s.ke_max_J_per_kg},
+                {"dt_min_s", s.dt_min_s}};
+  j["files"] = {{"probes", probes.filename().string()},
+                {"health", health.filename().string()},
+                {"checkpoint", checkpoint.filename().string()}};
+  write_text_atomic(run_json, j.dump(2) + "\n");
+}
+
+template void RunFiles::write_due<2>(Sim<2>&, Bookkeeping&, double);
+template void RunFiles::write_due<3>(Sim<3>&, Bookkeeping&, double);
+template void RunFiles::write_run_json<2>(const Sim<2>&, const RunSummary&, const std::string&, double,
+                                          const std::string&) const;
+template void RunFiles::write_run_json<3>(const Sim<3>&, const RunSummary&, const std::string&, double,
+                                          const std::string&) const;
+
+}  // namespace slosh::solver::detail

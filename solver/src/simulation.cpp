@@ -1,0 +1,148 @@
+// run_simulation: the time loop, output schedule, checkpoints and resume (solver.md sections 3 and 4).
+#include "slosh/solver/simulation.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "checkpoint.hpp"
+#include "output.hpp"
+#include "probes.hpp"
+#include "run_files.hpp"
+#include "slosh/common/io.hpp"
+#include "slosh/common/parallel.hpp"
+#include "sph.hpp"
+
+namespace slosh::solver {
+
+using detail::Bookkeeping;
+using detail::Sim;
+
+ParticleCounts count_particles(const SimulationConfig& config) {
+  config.validate();
+  const auto m = detail::tank_model(config);
+  ParticleCounts c;
+  auto fl = [&](const auto&) { ++c.fluid; };
+  auto bn = [&](const auto&, std::uint8_t) { ++c.boundary; };
+  if (config.dim == 2)
+    detail::place_particles<2>(config, m, fl, bn);
+  else
+    detail::place_particles<3>(config, m, fl, bn);
+  return c;
+}
+
+MemoryEstimate estimate(const SimulationConfig& config) {
+  MemoryEstimate e;
+  e.particles = count_particles(config);
+  const std::size_t d = static_cast<std::size_t>(config.dim);
+  // Liquid: x, v, x0, v0, a, u (d each) + rho, rho0, drho, pr, cs + sort scratch (double, 2 uint32) + id;
+  // boundary: x (d) + 5 scalars + type + id. (detail::Fluid / detail::Boundary.)
+  const std::size_t liquid = (6 * d + (config.track_displacement ? d : 0) + 5 + 1) * 8 + 3 * 4;
+  const std::size_t boundary = (d + 5) * 8 + 1 + 4;
+  const double h = config.smoothing_length(), side = 2.05 * h;
+  const auto m = detail::tank_model(config);
+  const double ext = 2.0 * (m.half_x + config.boundary_layers * config.dx) + 4 * side;
+  const double cells =
+      std::pow(ext / side, config.dim - 1) * ((m.height + 2 * config.boundary_layers * config.dx) / side + 4);
+  e.bytes =
+      e.particles.fluid * liquid + e.particles.boundary * boundary + static_cast<std::size_t>(cells) * 12;
+  e.bytes_per_particle =
+      static_cast<double>(e.bytes) / static_cast<double>(std::max<std::size_t>(1, e.particles.total()));
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  e.physical_bytes =
+      pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : 0;
+  return e;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+template <int D>
+RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::atomic<bool>* cancel) {
+  const auto wall0 = Clock::now();
+  Sim<D> sim(cfg);
+  detail::RunFiles files(cfg, sim.model);
+  Bookkeeping bk;
+  const std::string fp = detail::physics_fingerprint(cfg);
+  if (cfg.resume) {
+    detail::load_checkpoint<D>(files.checkpoint, sim, bk, fp);
+    files.reopen(bk);
+  } else {
+    files.start();
+  }
+  auto ag = [&](double t) { return cfg.excitation.at(t + cfg.start); };
+  auto write_outputs = [&]() { files.write_due(sim, bk, ag(sim.t)); };
+  if (!cfg.resume) write_outputs();
+  auto last_ckpt = Clock::now();
+  auto checkpoint = [&]() {
+    files.flush(bk);
+    detail::save_checkpoint<D>(files.checkpoint, sim, bk, fp);
+    last_ckpt = Clock::now();
+  };
+  RunSummary sum;
+  sum.resumed = cfg.resume;
+  try {
+    while (sim.t < cfg.duration) {
+      if (cancel && cancel->load()) {
+        sum.status = RunStatus::Interrupted;
+        break;
+      }
+      const double target = std::min(files.next_event(bk), cfg.duration);
+      const double remaining = target - sim.t;
+      double h = sim.dt;
+      bool land = false;
+      if (remaining <= h * (1.0 + 1e-9))
+        h = remaining, land = true;
+      else if (remaining < 2.0 * h)
+        h = 0.5 * remaining;
+      sim.advance(h, ag(sim.t), ag(sim.t + 0.5 * h));
+      if (land) sim.t = target;
+      sim.dt = sim.cfl_dt();
+      write_outputs();
+      if (progress) progress(Progress{sim.t, cfg.duration, sim.step, seconds_since(wall0)});
+      if (cfg.checkpoint_minutes > 0.0 && seconds_since(last_ckpt) >= 60.0 * cfg.checkpoint_minutes)
+        checkpoint();
+    }
+  } catch (const NumericalError& e) {
+    files.flush(bk);
+    files.write_run_json(sim, sum, "failed", seconds_since(wall0), e.what());
+    throw;
+  }
+  checkpoint();
+  sum.particles = {sim.f.n, sim.bd.n};
+  sum.steps = sim.step;
+  sum.t_end = sim.t;
+  sum.wall_s = seconds_since(wall0);
+  files.summarise(sum);
+  files.write_run_json(sim, sum, to_string(sum.status), sum.wall_s, "");
+  return sum;
+}
+
+}  // namespace
+
+RunSummary run_simulation(const SimulationConfig& config, const ProgressFn& progress,
+                          std::atomic<bool>* cancel) {
+  config.validate();
+  const MemoryEstimate est = estimate(config);
+  if (est.physical_bytes > 0 &&
+      static_cast<double>(est.bytes) > config.max_memory_fraction * static_cast<double>(est.physical_bytes))
+    throw InputError(
+        fmt::format("dx: {} m needs {} liquid + {} boundary particles, about {:.1f} GB, more than "
+                    "{:.0f} % of this machine's {:.1f} GB of memory; use a larger dx",
+                    config.dx, est.particles.fluid, est.particles.boundary, est.bytes / 1e9,
+                    100.0 * config.max_memory_fraction, est.physical_bytes / 1e9));
+  return with_threads(config.threads, [&] {
+    return config.dim == 2 ? run<2>(config, progress, cancel) : run<3>(config, progress, cancel);
+  });
+}
+
+}  // namespace slosh::solver

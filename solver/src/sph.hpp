@@ -1,0 +1,101 @@
+#pragma once
+// The WCSPH state and its time step (solver.md sections 1, 2 and 5), templated on the dimension D.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry.hpp"
+#include "pairs.hpp"
+#include "particles.hpp"
+#include "slosh/common/error.hpp"
+#include "slosh/common/parallel.hpp"
+#include "slosh/solver/simulation.hpp"
+
+namespace slosh::solver::detail {
+
+/// Per-block results of one rate evaluation, combined in block order.
+struct EvalStats {
+  double max_mu = 0.0, max_acc = 0.0, max_u = 0.0, de = 0.0;
+  std::size_t nonfinite = 0;
+};
+
+inline constexpr std::size_t kCellGrain = 16;  ///< cells per parallel block (fixed: thread-independent)
+
+Params make_params(const SimulationConfig& c, const TankModel& m);
+
+template <int D>
+class Sim {
+ public:
+  Sim(const SimulationConfig& config, bool allocate = true);
+
+  // --- state (checkpointed: t, dt, step, thermal, bad_since, the particle arrays)
+  double t = 0.0, dt = 0.0;
+  std::uint64_t step = 0;
+  double thermal = 0.0;     ///< integrated thermal energy of the liquid (diagnostic), J (J/m in 2D)
+  double bad_since = -1.0;  ///< time since which some density is outside [0.9, 1.1] rho0, -1 if none
+
+  SimulationConfig cfg;
+  TankModel model;
+  Params p;
+  Kernel<D> ker;
+  Fluid<D> f;
+  Boundary<D> bd;
+  Grid<D> g;
+  std::vector<EvalStats> blocks;
+  EvalStats last;  ///< stats of the last evaluation
+
+  /// One time step of length h (clipped by the caller to land on output times); ag_n and ag_half are the
+  /// ground accelerations at t and t + h/2, m/s^2.
+  void advance(double h, double ag_n, double ag_half);
+  /// Counting sort of the liquid by cell; `mid_step` also permutes the start-of-step copies.
+  void sort_fluid(bool mid_step);
+  /// Re-sort if any particle may have moved more than skin/2 since the last sort.
+  void ensure_grid(bool mid_step) {
+    if (2.0 * g.disp > g.skin) sort_fluid(mid_step);
+  }
+  /// Equation of state: pr = P/rho^2, cs for liquid and boundary.
+  void equation_of_state();
+  /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
+  EvalStats evaluate(double ag);
+  /// Shepard filter of the liquid densities (solver.md section 1).
+  void shepard();
+  /// The CFL time step from the last evaluation.
+  double cfl_dt() const;
+  /// Throws NumericalError if the state is unhealthy (NaN, escaped particle, density out of range long).
+  void check_health();
+  std::size_t memory_bytes() const { return f.bytes() + bd.bytes() + g.bytes(); }
+  double pressure(double rho) const;
+
+  template <class Fn>
+  void for_each_fluid_neighbour_row(const Vec<D>& x, Fn&& fn) const;
+
+ private:
+  void place();
+  void setup_grid();
+  void sort_boundary();
+  template <KernelKind K>
+  EvalStats evaluate_k(double ag);
+  template <KernelKind K>
+  void shepard_k();
+  void update(double hdt, double max_u);
+  void begin_step();
+  void save_start();
+  template <class Arr>
+  void permute(Arr& arr, double pad);
+};
+
+template <int D>
+template <class Fn>
+void Sim<D>::for_each_fluid_neighbour_row(const Vec<D>& x, Fn&& fn) const {
+  std::array<int, D> c{};
+  for (int d = 0; d < D; ++d) c[d] = g.coord(x[d], d);
+  if (!g.interior(c)) return;
+  std::array<std::size_t, 2 * Grid<D>::kRows> rows{};
+  g.rows(c, rows);
+  for (int r = 0; r < Grid<D>::kRows; ++r) fn(g.fstart[rows[2 * r]], g.fstart[rows[2 * r + 1] + 1]);
+}
+
+}  // namespace slosh::solver::detail

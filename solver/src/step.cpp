@@ -1,0 +1,223 @@
+// Rate evaluation (the pair loop over cells), the Shepard filter and the two time integrators.
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "sph.hpp"
+
+namespace slosh::solver::detail {
+
+namespace {
+
+template <int D>
+using Rows = std::array<std::size_t, 2 * Grid<D>::kRows>;
+
+/// Runs op over the neighbour rows of one cell, from the particles indexed by `start` (fstart or bstart).
+template <int D, bool Moving, class Op, class Acc>
+[[gnu::always_inline]] inline void gather(const Rows<D>& rows, const std::vector<std::uint32_t>& start,
+                                          const std::array<const double*, D>& xb, const Vec<D>& xa,
+                                          double rc2, const Op& op, Acc& acc) {
+  for (int r = 0; r < Grid<D>::kRows; ++r)
+    for_range<D, Moving>(xb, start[rows[2 * r]], start[rows[2 * r + 1] + 1], xa, rc2, op, acc);
+}
+
+}  // namespace
+
+template <int D>
+template <KernelKind K>
+EvalStats Sim<D>::evaluate_k(double ag) {
+  const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
+  blocks.assign(nblk, EvalStats{});
+  const Source<D> fs = source(f), bs = source(bd);
+  parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
+    EvalStats st;
+    Rows<D> rows{};
+    for (std::size_t c = lo; c < hi; ++c) {
+      const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1], b0 = g.bstart[c], b1 = g.bstart[c + 1];
+      if (a0 == a1 && b0 == b1) continue;
+      g.rows(g.unlinear(c), rows);
+      for (std::size_t a = a0; a < a1; ++a) {
+        RateOp<D, K> op{p, ker, fs};
+        Vec<D> xa;
+        for (int d = 0; d < D; ++d) xa[d] = f.x[d][a], op.va[d] = f.v[d][a];
+        op.rhoa = f.rho[a], op.pra = f.pr[a], op.csa = f.cs[a], op.ra = tensile_r(f.pr[a]);
+        op.diffuse = p.delta_hc0;
+        typename RateOp<D, K>::Acc s{};
+        gather<D, true>(rows, g.fstart, fs.x, xa, p.rc2, op, s);
+        op.src = bs;
+        gather<D, false>(rows, g.bstart, bs.x, xa, p.rc2, op, s);
+        // Body forces in the tank frame: gravity and f_frame = -a_g along x (solver.md, Excitation).
+        double amag = 0.0, umag = 0.0, check = 0.0;
+        for (int d = 0; d < D; ++d) {
+          double acc = lane_sum(s.acc[d]);
+          if (d == 0) acc -= ag;
+          if (d == D - 1) acc -= p.g;
+          f.a[d][a] = acc;
+          f.u[d][a] = f.v[d][a] + p.xsph * lane_sum(s.xs[d]);
+          amag += acc * acc;
+          umag += f.u[d][a] * f.u[d][a];
+          check += acc;
+        }
+        f.drho[a] = lane_sum(s.cont);
+        st.de += p.mass * lane_sum(s.de);
+        for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, s.mu[j]);
+        st.max_acc = std::max(st.max_acc, std::sqrt(amag));
+        st.max_u = std::max(st.max_u, std::sqrt(umag));
+        if (!std::isfinite(check + f.drho[a])) ++st.nonfinite;
+      }
+      // Boundary particles only need the continuity equation, from liquid neighbours (boundaries are at
+      // rest).
+      for (std::size_t a = b0; a < b1; ++a) {
+        RateOp<D, K> op{p, ker, fs};
+        Vec<D> xa;
+        for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a], op.va[d] = 0.0;
+        op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.cs[a], op.ra = tensile_r(bd.pr[a]);
+        typename RateOp<D, K>::Acc s{};
+        gather<D, true>(rows, g.fstart, fs.x, xa, p.rc2, op, s);
+        bd.drho[a] = lane_sum(s.cont);
+        for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, s.mu[j]);
+      }
+    }
+    blocks[lo / kCellGrain] = st;
+  });
+  EvalStats all;
+  for (const auto& b : blocks) {
+    all.max_mu = std::max(all.max_mu, b.max_mu);
+    all.max_acc = std::max(all.max_acc, b.max_acc);
+    all.max_u = std::max(all.max_u, b.max_u);
+    all.de += b.de;
+    all.nonfinite += b.nonfinite;
+  }
+  if (all.nonfinite > 0)
+    throw NumericalError(
+        fmt::format("t = {:.6f} s: {} liquid particles got non-finite accelerations or "
+                    "density rates: the run went unstable",
+                    t, all.nonfinite));
+  return all;
+}
+
+template <int D>
+EvalStats Sim<D>::evaluate(double ag) {
+  return p.kernel == KernelKind::CubicSpline ? evaluate_k<KernelKind::CubicSpline>(ag)
+                                             : evaluate_k<KernelKind::WendlandC2>(ag);
+}
+
+template <int D>
+template <KernelKind K>
+void Sim<D>::shepard_k() {
+  // rho_a <- sum m W / sum (m/rho) W over all neighbours, self included (Shepard filter); liquid only.
+  const Source<D> fs = source(f), bs = source(bd);
+  auto& out = f.drho;  // scratch: the rates are recomputed before they are used
+  parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
+    Rows<D> rows{};
+    for (std::size_t c = lo; c < hi; ++c) {
+      const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1];
+      if (a0 == a1) continue;
+      g.rows(g.unlinear(c), rows);
+      for (std::size_t a = a0; a < a1; ++a) {
+        ShepardOp<D, K> op{p, ker, fs};
+        Vec<D> xa;
+        for (int d = 0; d < D; ++d) xa[d] = f.x[d][a];
+        typename ShepardOp<D, K>::Acc s{};
+        gather<D, true>(rows, g.fstart, fs.x, xa, p.rc2, op, s);
+        op.src = bs;
+        gather<D, false>(rows, g.bstart, bs.x, xa, p.rc2, op, s);
+        out[a] = lane_sum(s.num) / lane_sum(s.den);
+      }
+    }
+  });
+  for (std::size_t a = 0; a < f.n; ++a) f.rho[a] = out[a];
+}
+
+template <int D>
+void Sim<D>::shepard() {
+  if (p.kernel == KernelKind::CubicSpline)
+    shepard_k<KernelKind::CubicSpline>();
+  else
+    shepard_k<KernelKind::WendlandC2>();
+}
+
+template <int D>
+void Sim<D>::update(double hdt, double max_u) {
+  // phi = phi0 + hdt * rate (both predictor-corrector stages and the symplectic half step).
+  parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
+    for (int d = 0; d < D; ++d) {
+      const double *x0 = f.x0[d].data(), *v0 = f.v0[d].data(), *u = f.u[d].data(), *a = f.a[d].data();
+      double *x = f.x[d].data(), *v = f.v[d].data();
+      for (std::size_t i = lo; i < hi; ++i) x[i] = x0[i] + hdt * u[i], v[i] = v0[i] + hdt * a[i];
+    }
+    for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho0[i] + hdt * f.drho[i];
+  });
+  // Boundary density clamped at rho >= rho0 after each update (SPHysics, DualSPHysics).
+  for (std::size_t i = 0; i < bd.n; ++i) bd.rho[i] = std::max(p.rho0, bd.rho0[i] + hdt * bd.drho[i]);
+  g.disp = g.disp0 + hdt * max_u;
+}
+
+template <int D>
+void Sim<D>::begin_step() {
+  sort_fluid(false);
+  if (p.shepard_every > 0 && step > 0 && step % static_cast<std::uint64_t>(p.shepard_every) == 0) shepard();
+}
+
+template <int D>
+void Sim<D>::save_start() {
+  // The state at n moves to x0/v0/rho0 (swap, no copy); the stage updates write x, v, rho from it.
+  for (int d = 0; d < D; ++d) f.x[d].swap(f.x0[d]), f.v[d].swap(f.v0[d]);
+  f.rho.swap(f.rho0);
+  bd.rho.swap(bd.rho0);
+}
+
+template <int D>
+void Sim<D>::advance(double h, double ag_n, double ag_half) {
+  // Predictor-corrector (Monaghan 1989, SPHysics): rates at n, half step, rates at n+1/2,
+  // phi^{n+1} = 2 phi^{n+1/2} - phi^n = phi^n + dt rate^{n+1/2}.
+  // Symplectic (Leimkuhler; as DualSPHysics): same half step, then v^{n+1} = v^n + dt a^{n+1/2},
+  // x^{n+1} = x^{n+1/2} + dt/2 (v^{n+1} + XSPH^{n+1/2}), rho^{n+1} = rho^n (2 - eps)/(2 + eps).
+  begin_step();
+  equation_of_state();
+  const EvalStats s1 = evaluate(ag_n);
+  save_start();
+  update(0.5 * h, s1.max_u);
+  ensure_grid(true);
+  equation_of_state();
+  const EvalStats s2 = evaluate(ag_half);
+  if (!p.symplectic) {
+    update(h, s2.max_u);
+  } else {
+    parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t i = lo; i < hi; ++i) {
+        for (int d = 0; d < D; ++d) {
+          const double xs = f.u[d][i] - f.v[d][i];
+          const double vn = f.v0[d][i] + h * f.a[d][i];
+          f.x[d][i] += 0.5 * h * (vn + xs);
+          f.v[d][i] = vn;
+        }
+        const double eps = -f.drho[i] / f.rho[i] * h;
+        f.rho[i] = f.rho0[i] * (2.0 - eps) / (2.0 + eps);
+      }
+    });
+    for (std::size_t i = 0; i < bd.n; ++i) {
+      const double eps = -bd.drho[i] / bd.rho[i] * h;
+      bd.rho[i] = std::max(p.rho0, bd.rho0[i] * (2.0 - eps) / (2.0 + eps));
+    }
+    g.disp = g.disp0 + 0.5 * h * s1.max_u + 0.5 * h * (s2.max_u + h * s2.max_acc);
+  }
+  last = s2;
+  thermal += h * s2.de;
+  t += h;
+  ++step;
+  check_health();
+}
+
+#define SLOSH_INSTANTIATE(D)                    \
+  template EvalStats Sim<D>::evaluate(double);  \
+  template void Sim<D>::shepard();              \
+  template void Sim<D>::update(double, double); \
+  template void Sim<D>::begin_step();           \
+  template void Sim<D>::save_start();           \
+  template void Sim<D>::advance(double, double, double);
+SLOSH_INSTANTIATE(2)
+SLOSH_INSTANTIATE(3)
+#undef SLOSH_INSTANTIATE
+
+}  // namespace slosh::solver::detail
