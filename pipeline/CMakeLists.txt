@@ -1,5 +1,14 @@
-# slosh::pipeline — study files, the oneTBB flow graph over cases, comparisons, tables, plots, report, verify.
-file(GLOB SLOSH_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# slosh::pipeline_dag — the generic task runner (TaskGraph, Executor, LocalExecutor on a oneTBB flow graph,
+# hashing, stamps, manifest). Stage-agnostic: `slosh study` and `slosh verify` both build on it.
+file(GLOB SLOSH_DAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/dag/*.cpp)
+slosh_add_library(pipeline_dag ${SLOSH_DAG_SOURCES})
+target_link_libraries(slosh_pipeline_dag PUBLIC nlohmann_json::nlohmann_json TBB::tbb)
+
+# slosh::pipeline — study files, the stages over tank x fill x motion, comparisons, tables, plots, report.
+file(GLOB SLOSH_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/verify/*.cpp)
 slosh_add_library(pipeline ${SLOSH_PIPELINE_SOURCES})
-target_link_libraries(slosh_pipeline PUBLIC slosh::spectra slosh::analytic slosh::solver
+target_link_libraries(slosh_pipeline PUBLIC slosh::pipeline_dag slosh::spectra slosh::analytic slosh::solver
                                             tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+# Where the bundled study lives in the source tree (`slosh study` with no FILE).
+target_compile_definitions(slosh_pipeline PRIVATE SLOSH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

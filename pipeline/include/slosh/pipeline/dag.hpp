@@ -1,0 +1,247 @@
+#pragma once
+// A generic, stage-agnostic task runner: tasks with dependencies, content-hashed inputs, a manifest, reuse
+// of finished work, failure isolation, cancellation, and an Executor that decides where tasks run.
+// `slosh study` and `slosh verify` both build a TaskGraph and hand it to run_graph().
+//
+// Usage:
+//   slosh::pipeline::TaskGraph g;
+//   g.add({.id = "a", .kind = "demo", .inputs = {{"x", 1}},
+//          .run = [](slosh::pipeline::Context& c) {
+//            c.write_text("a.txt", "hello\n");              // atomic, under c.out_dir()
+//            return nlohmann::json{{"files", {"a.txt"}}, {"value", 42}};
+//          }});
+//   g.add({.id = "b", .kind = "demo", .deps = {"a"},
+//          .run = [](slosh::pipeline::Context& c) { return nlohmann::json{{"twice", 2 *
+//          c.upstream("a")["value"].get<int>()}}; }});
+//   slosh::pipeline::LocalExecutor ex({.threads = 2});
+//   slosh::pipeline::RunOptions opt;  opt.out_dir = "out";
+//   auto summary = slosh::pipeline::run_graph(g, ex, opt);   // summary.ok() false if any task failed
+//
+// Semantics.
+// - A task's identity for reuse is its input hash: FNV-1a 64 of the canonical JSON (sorted keys, no
+//   whitespace) of {kind, version, inputs, and for each dependency its id and output digest}. The output
+//   digest is the hash of the dependency's outputs JSON plus the size and content hash of each file it lists.
+//   So a change anywhere upstream reruns exactly the tasks downstream of it.
+// - Outputs are JSON returned by run(). The runner interprets one key only: "files", a list of paths relative
+//   to out_dir; all must exist for the task to be reused. Everything else is passed to dependants verbatim
+//   (ctx.upstream(id)) and stored in the manifest, so a reused task gives its dependants the same outputs.
+// - Reuse: when a task finishes, a stamp OUT/.tasks/<id>.json (input hash, status, outputs) is written
+//   atomically. A task whose stamp has the same input hash, status "done", and whose files all exist, is
+//   not run again (status "reused"); the stamp is read when the task's turn comes, so work finished by
+//   another process (a job-array element, an MPI rank) on the same OUT is reused too. RunOptions::force
+//   reruns everything.
+// - Failure: run() throwing marks the task "failed" with the exception's message; its dependants become
+//   "skipped" (error names the failed dependency) unless they set `runs_after_failure` (tables, reports),
+//   in which case they run and see the failure through ctx.dep_status()/ctx.dep_error(). Independent tasks
+//   go on. Failed and skipped tasks are retried on the next run.
+// - Cancellation: RunOptions::cancel (e.g. set by a SIGINT handler) stops new tasks from starting
+//   ("cancelled"); running tasks should poll ctx.cancelled() (the SPH stage passes it to the solver, which
+//   writes a checkpoint). A task that returns after cancellation has been requested is recorded normally; a
+//   task that throws CancelledError is recorded "cancelled" and is rerun next time (resuming from whatever
+//   it saved, e.g. a checkpoint: ctx.input_hash() lets it check that a checkpoint belongs to these inputs).
+// - Manifest: OUT/<manifest_name> (JSON) holds every task with kind, input hash, status, start and end
+//   (UTC ISO 8601), seconds, error, outputs, threads, plus RunOptions::meta (versions, study). It is
+//   rewritten atomically after every task finishes, so a kill -9 loses only the tasks in flight.
+//
+// Executors and other machines (issue item 5). An Executor only decides *where and when* each task's
+// attempt runs, respecting dependencies; hashing, reuse, manifest and failure propagation live in
+// run_graph() and are shared by every executor. LocalExecutor uses a oneTBB flow graph (one continue_node
+// per task; heavy tasks pass through a token buffer so at most `heavy_slots` run at once, each with
+// `heavy_threads` threads in its own task_arena). To hand cases to other machines without changing the
+// stages, write an executor that, for tasks with `heavy = true`, sends the task id to a worker instead of
+// calling attempt() locally:
+//   - MPI: every rank builds the same TaskGraph from the same study file (task ids and input hashes are
+//     deterministic). Rank 0 runs run_graph() with an MpiExecutor whose execute(), for a heavy task, sends
+//     its id to an idle rank and waits; that rank runs run_graph(graph.select(id), LocalExecutor, options)
+//     on the shared OUT folder (a cluster file system: its upstream is reused from the stamps, the case
+//     runs and writes its stamp); then rank 0 calls attempt(i), which finds the stamp with the same input
+//     hash and records the task as reused. Light tasks run on rank 0 as now.
+//   - Job arrays: element k runs `slosh study --only <heavy task k>` into the shared OUT; a final ordinary
+//     run reuses every finished task through its stamp. No stage code changes in either case.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace slosh::pipeline {
+
+using json = nlohmann::json;
+
+/// Thrown by a task that stopped because cancellation was requested (it is rerun next time).
+class CancelledError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class TaskStatus { Pending, Running, Done, Reused, Failed, Skipped, Cancelled };
+/// "pending", "running", "done", "reused", "failed", "skipped", "cancelled".
+std::string to_string(TaskStatus s);
+TaskStatus parse_task_status(const std::string& s);
+/// done or reused.
+inline bool succeeded(TaskStatus s) { return s == TaskStatus::Done || s == TaskStatus::Reused; }
+
+/// Receives progress of running tasks (the terminal printer, a test recorder, nothing).
+class ProgressSink {
+ public:
+  virtual ~ProgressSink() = default;
+  virtual void task_started(const std::string& /*id*/, const std::string& /*kind*/) {}
+  /// `done` of `total` in `unit` (e.g. simulated seconds); called as often as the task likes.
+  virtual void task_progress(const std::string& /*id*/, double /*done*/, double /*total*/,
+                             const std::string& /*unit*/) {}
+  virtual void task_finished(const std::string& /*id*/, TaskStatus /*status*/, double /*seconds*/,
+                             const std::string& /*error*/) {}
+  /// A loud warning (printed even in quiet mode, to stderr).
+  virtual void warning(const std::string& /*id*/, const std::string& /*message*/) {}
+};
+
+class TaskGraph;
+struct RunOptions;
+
+/// What a running task sees: its folder, its dependencies' outputs, its thread budget, cancellation.
+class Context {
+ public:
+  Context(const TaskGraph& graph, std::size_t index, const RunOptions& options, ProgressSink& sink,
+          std::string input_hash, int threads, const std::map<std::string, json>* dep_outputs,
+          const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states);
+
+  const std::string& id() const;
+  /// The task's own `inputs` (as hashed).
+  const json& inputs() const;
+  const std::filesystem::path& out_dir() const;
+  /// The task's input hash (16 hex digits).
+  const std::string& input_hash() const { return hash_; }
+  /// Threads this task may use (pass to slosh::with_threads).
+  int threads() const { return threads_; }
+  bool cancelled() const;
+  std::atomic<bool>* cancel_flag() const;
+  /// Outputs of dependency `dep_id` (empty object if it failed or was skipped).
+  const json& upstream(const std::string& dep_id) const;
+  TaskStatus dep_status(const std::string& dep_id) const;
+  std::string dep_error(const std::string& dep_id) const;
+  void progress(double done, double total, const std::string& unit = "s") const;
+  void warn(const std::string& message) const;
+  /// out_dir()/rel, with parent folders created.
+  std::filesystem::path path(const std::string& rel) const;
+  /// Writes out_dir()/rel atomically.
+  void write_text(const std::string& rel, const std::string& text) const;
+
+ private:
+  const TaskGraph& graph_;
+  std::size_t index_;
+  const RunOptions& options_;
+  ProgressSink& sink_;
+  std::string hash_;
+  int threads_;
+  const std::map<std::string, json>* dep_outputs_;
+  const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states_;
+};
+
+struct Task {
+  std::string id{};                 ///< unique, file-name safe ("sph/box-67-kobe")
+  std::string kind{};               ///< stage name ("sph", "table1", ...)
+  std::vector<std::string> deps{};  ///< ids of tasks that must finish first
+  json inputs = json::object();     ///< everything the result depends on besides upstream outputs
+  std::string version = "1";        ///< bump when the stage's code changes its results
+  bool heavy = false;               ///< a long multi-threaded task (SPH run): limited slots, many threads
+  bool runs_after_failure = false;  ///< run even if a dependency failed (tables, plots, report)
+  std::function<json(Context&)> run{};
+};
+
+class TaskGraph {
+ public:
+  /// Adds a task; throws std::invalid_argument on a duplicate id.
+  std::size_t add(Task task);
+  /// Checks that deps exist and there is no cycle; returns a topological order.
+  std::vector<std::size_t> topological_order() const;
+  std::size_t size() const { return tasks_.size(); }
+  const Task& task(std::size_t i) const { return tasks_.at(i); }
+  const Task& task(const std::string& id) const;
+  std::size_t index(const std::string& id) const;
+  bool contains(const std::string& id) const { return by_id_.count(id) != 0; }
+  /// Indices of the dependencies of task i.
+  const std::vector<std::size_t>& dep_indices(std::size_t i) const;
+  /// The subgraph of tasks whose id matches `pattern` (glob: * and ?) plus everything they depend on.
+  TaskGraph select(const std::string& pattern) const;
+
+ private:
+  std::vector<Task> tasks_;
+  std::map<std::string, std::size_t> by_id_;
+  mutable std::vector<std::vector<std::size_t>> dep_index_;
+};
+
+/// Places task attempts; see the header comment for executors on other machines.
+class Executor {
+ public:
+  virtual ~Executor() = default;
+  /// Calls attempt(i) exactly once for every task i, each only after attempt() returned for all its
+  /// dependencies; attempts of independent tasks may run concurrently. `threads` is the budget to give
+  /// the task (attempt passes it to the Context).
+  virtual void execute(const TaskGraph& graph,
+                       const std::function<void(std::size_t i, int threads)>& attempt) = 0;
+};
+
+struct LocalExecutorOptions {
+  int threads = 0;        ///< total worker threads (0 = all cores)
+  int heavy_slots = 1;    ///< heavy tasks running at once
+  int heavy_threads = 0;  ///< threads per heavy task (0 = threads / heavy_slots)
+};
+
+/// Runs tasks on this machine through a oneTBB flow graph.
+class LocalExecutor final : public Executor {
+ public:
+  explicit LocalExecutor(LocalExecutorOptions options = {});
+  void execute(const TaskGraph& graph, const std::function<void(std::size_t, int)>& attempt) override;
+  const LocalExecutorOptions& options() const { return options_; }
+
+ private:
+  LocalExecutorOptions options_;
+};
+
+struct RunOptions {
+  std::filesystem::path out_dir = "out";
+  std::string manifest_name = "manifest.json";
+  bool force = false;                   ///< rerun everything
+  std::atomic<bool>* cancel = nullptr;  ///< set to stop (SIGINT); tasks may pass it on (the solver)
+  ProgressSink* progress = nullptr;     ///< null: silent
+  json meta = json::object();           ///< stored in the manifest ("versions", "study", ...)
+};
+
+struct TaskResult {
+  std::string id, kind, input_hash;
+  TaskStatus status = TaskStatus::Pending;
+  std::string error;
+  json outputs = json::object();
+  std::string start, end;  ///< UTC ISO 8601 (empty if not run)
+  double seconds = 0.0;
+  int threads = 0;
+};
+
+struct RunSummary {
+  std::vector<TaskResult> tasks;  ///< in graph order
+  double seconds = 0.0;
+  std::size_t count(TaskStatus s) const;
+  bool ok() const;  ///< nothing failed, skipped or cancelled
+  const TaskResult& at(const std::string& id) const;
+};
+
+/// Runs the graph: hashes, reuses, executes, writes the manifest. Never throws for a task's failure.
+RunSummary run_graph(const TaskGraph& graph, Executor& executor, const RunOptions& options);
+
+/// FNV-1a 64-bit hash of bytes, as 16 lower-case hex digits (stable across machines and runs).
+std::string fnv1a64_hex(const std::string& bytes);
+std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t seed = 0xcbf29ce484222325ULL);
+/// Canonical JSON text (object keys sorted, no whitespace, shortest round-trip numbers).
+std::string canonical(const json& j);
+/// Current UTC time as ISO 8601 ("2026-12-13T01:50:00Z").
+std::string utc_now();
+
+}  // namespace slosh::pipeline

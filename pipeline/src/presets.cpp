@@ -1,0 +1,51 @@
+// Built-in presets. Each is a list of overrides applied on top of the study file (then a study file's own
+// [presets.NAME] table, then --set). The numbers behind `quick` were measured on the 2-core development
+// machine; see the report's "Presets" section and the issue note for the measurements.
+#include "slosh/pipeline/study.hpp"
+
+namespace slosh::pipeline {
+
+std::vector<Preset> builtin_presets() {
+  return {
+      {"quick",
+       "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH over a 12 s strong-motion "
+       "window",
+       {{"solver.dim", "3"},
+        {"solver.dx", "0.15"},
+        {"solver.window", "12.0"},
+        {"solver.window_start", "\"auto\""},
+        {"solver.output_dt", "0.02"},
+        {"solver.vtk_dt", "0.0"},
+        {"solver.checkpoint_minutes", "2.0"},
+        {"solver.concurrent_cases", "1"}}},
+      {"paper",
+       "the paper's settings: dx = 0.05 m, alpha = 0.1, no density diffusion, the whole record (hours per "
+       "case)",
+       {{"solver.dim", "3"},
+        {"solver.dx", "0.05"},
+        {"solver.window", "0.0"},
+        {"solver.alpha", "0.1"},
+        {"solver.delta", "0.0"},
+        {"solver.output_dt", "0.01"},
+        {"solver.vtk_dt", "0.1"},
+        {"solver.checkpoint_minutes", "10.0"},
+        {"solver.concurrent_cases", "1"}}},
+      {"smoke",
+       "a few minutes for CI: very coarse 3D SPH (dx = 0.3 m, the coarsest the solver accepts) over 0.3 s of "
+       "motion, every case, table and figure; its numbers mean nothing physically",
+       {{"solver.dim", "3"},
+        {"solver.dx", "0.3"},
+        {"solver.window", "0.3"},
+        {"solver.window_start", "\"auto\""},
+        {"solver.output_dt", "0.02"},
+        {"solver.pressure_times", "[0.1, 0.2, 0.3]"},
+        {"solver.vtk_dt", "0.0"},
+        {"solver.checkpoint_minutes", "1.0"},
+        {"solver.concurrent_cases", "1"},
+        {"processing.spectrum_periods", "\"0.05:5:40\""},
+        {"periods.sph_free_decay", "false"},
+        {"periods.damping_check", "false"}}},
+  };
+}
+
+}  // namespace slosh::pipeline

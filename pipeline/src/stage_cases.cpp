@@ -1,0 +1,333 @@
+// Stages per case: analytic/CASE (Veletsos modal history at the SPH probe's x), sph/CASE (the solver,
+// resumable from its checkpoint), compare/CASE (Pearson correlation and peaks); periods and
+// freedecay/TANK-FILL.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "slosh/analytic/modal.hpp"
+#include "slosh/common/error.hpp"
+#include "slosh/common/io.hpp"
+#include "slosh/solver/simulation.hpp"
+#include "slosh/spectra/record.hpp"
+#include "stages.hpp"
+
+namespace slosh::pipeline::detail {
+namespace fs = std::filesystem;
+
+namespace {
+
+double probe_x(const Tank& t, const SolverSettings& s) {
+  // solver.md section 3: the wall probe line lies one smoothing length inside the inner surface.
+  return t.half_extent_x() - s.coefh * std::sqrt(static_cast<double>(s.dim)) * s.dx;
+}
+
+struct Window {
+  double start = 0, duration = 0;
+};
+Window case_window(const json& motion, const SolverSettings& s) {
+  Window w;
+  w.start =
+      s.window_start == "auto" ? motion.at("window_auto_start").get<double>() : std::stod(s.window_start);
+  const double avail = motion.at("duration").get<double>() - w.start;
+  if (!(avail > 0)) throw InputError(fmt::format("window start {} s is past the end of the motion", w.start));
+  w.duration = s.window > 0 ? std::min(s.window, avail) : avail;
+  return w;
+}
+
+TimeSeries load_motion(const Context& c, const std::string& motion_task) {
+  return spectra::read_record(c.out_dir() / c.upstream(motion_task).at("files")[0].get<std::string>()).accel;
+}
+
+TimeSeries slice(const TimeSeries& a, const Window& w) {
+  TimeSeries s;
+  s.dt = a.dt;
+  s.units = a.units;
+  const auto i0 = static_cast<std::size_t>(std::llround(w.start / a.dt));
+  const auto n = static_cast<std::size_t>(std::llround(w.duration / a.dt)) + 1;
+  for (std::size_t i = i0; i < std::min(a.size(), i0 + n); ++i) s.values.push_back(a.values[i]);
+  return s;
+}
+
+solver::SimulationConfig base_config(const Tank& tank, double fill, const SolverSettings& s) {
+  solver::SimulationConfig c;
+  c.tank = tank;
+  c.fill = fill;
+  c.dim = s.dim;
+  c.dx = s.dx;
+  c.kernel = s.kernel;
+  c.coefh = s.coefh;
+  c.coefsound = s.coefsound;
+  c.alpha = s.alpha;
+  c.delta = s.delta;
+  c.shepard_every = s.shepard_every;
+  c.xsph = s.xsph;
+  c.integrator = s.integrator;
+  c.cfl = s.cfl;
+  c.boundary_layers = s.boundary_layers;
+  c.output_dt = s.output_dt;
+  c.vtk_dt = s.vtk_dt;
+  c.checkpoint_minutes = s.checkpoint_minutes;
+  c.quiet = true;
+  return c;
+}
+
+// Runs the solver in `rel_dir`, resuming from a checkpoint written for the same input hash.
+solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const std::string& rel_dir) {
+  const fs::path dir = c.out_dir() / rel_dir;
+  fs::create_directories(dir);
+  const fs::path stamp = dir / "inputs_hash.txt";
+  std::error_code ec;
+  const bool same = fs::exists(stamp, ec) && read_text_file(stamp) == c.input_hash();
+  cfg.resume = same && fs::exists(dir / "checkpoint.bin", ec);
+  if (!same) {
+    fs::remove(dir / "checkpoint.bin", ec);
+    write_text_atomic(stamp, c.input_hash());
+  }
+  cfg.out_dir = dir;
+  cfg.threads = c.threads();
+  cfg.validate();
+  const auto summary = solver::run_simulation(
+      cfg, [&](const solver::Progress& p) { c.progress(p.t, p.duration, "s"); }, c.cancel_flag());
+  if (summary.status == solver::RunStatus::Interrupted)
+    throw CancelledError(
+        fmt::format("interrupted at t = {:.2f} s of {:.2f} s; checkpoint written, the next run resumes",
+                    summary.t_end, cfg.duration));
+  return summary;
+}
+
+json run_analytic(Context& c, const Study& st, const CaseId& k) {
+  const auto& tk = st.tank(k.tank).tank;
+  const auto& mo = c.upstream("motion/" + k.motion);
+  const Window w = case_window(mo, st.solver);
+  const TimeSeries ag = slice(load_motion(c, "motion/" + k.motion), w);
+  analytic::ModalOptions opt;
+  opt.modes = st.analytic.modes;
+  opt.damping = st.analytic.damping;
+  const double xp = probe_x(tk, st.solver);
+  const auto pos = analytic::wall_elevation(tk, k.fill, ag, opt, xp, 0.0);
+  const auto neg = analytic::wall_elevation(tk, k.fill, ag, opt, -xp, 0.0);
+  const auto full = analytic::modal_time_history(tk, k.fill, ag, opt);
+  const std::string rel = "cases/" + k.id() + "/analytic.csv";
+  double peak = 0, peak_wall = 0;
+  write_file_atomic(c.path(rel), [&](std::ostream& o) {
+    o << fmt::format(
+        "# Veletsos (1984) modal solution, {} modes, damping {} of critical; tank {}, fill {} m; motion {} "
+        "window {} s + {} s\n",
+        opt.modes, opt.damping, tk.spec(), k.fill, k.motion, w.start, w.duration);
+    o << fmt::format(
+        "# eta_probe_*: free-surface elevation m at x = +/-{:.4f} m, y = 0 (the SPH probe lines); "
+        "eta_wall_*: at the walls x = +/-{} m; base_shear_N: force on the liquid along +x, N\n",
+        xp, tk.half_extent_x());
+    o << "t_s,ag_m_s2,eta_probe_pos_m,eta_probe_neg_m,eta_wall_pos_m,eta_wall_neg_m,base_shear_N\n";
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+      peak = std::max({peak, pos[i], neg[i]});
+      peak_wall = std::max({peak_wall, full.eta_pos[i], full.eta_neg[i]});
+      o << fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", ag.time(i), ag.values[i], pos[i],
+                       neg[i], full.eta_pos[i], full.eta_neg[i], full.base_shear[i]);
+    }
+  });
+  return {{"files", {rel}},
+          {"probe_x_m", xp},
+          {"eta_probe_max_m", peak},
+          {"eta_wall_max_m", peak_wall},
+          {"window_start_s", w.start},
+          {"window_s", w.duration},
+          {"period_s", full.modes.at(0).period}};
+}
+
+json run_sph(Context& c, const Study& st, const CaseId& k) {
+  const auto& mo = c.upstream("motion/" + k.motion);
+  const Window w = case_window(mo, st.solver);
+  auto cfg = base_config(st.tank(k.tank).tank, k.fill, st.solver);
+  cfg.excitation = solver::Excitation::from_record(load_motion(c, "motion/" + k.motion),
+                                                   mo.at("label").get<std::string>());
+  cfg.start = w.start;
+  cfg.duration = w.duration;
+  for (double t : st.solver.pressure_times)
+    if (t <= w.duration) cfg.pressure_times.push_back(t);
+  const std::string dir = "cases/" + k.id();
+  const auto s = run_solver(c, cfg, dir);
+  json files = {dir + "/probes.csv", dir + "/run.json"};
+  json profiles = json::array();
+  for (const auto& p : s.pressure_profiles) {
+    files.push_back(dir + "/" + p.filename().string());
+    profiles.push_back(dir + "/" + p.filename().string());
+  }
+  return {{"files", files},
+          {"pressure_profiles", profiles},
+          {"particles_fluid", s.particles.fluid},
+          {"particles_boundary", s.particles.boundary},
+          {"steps", s.steps},
+          {"t_end_s", s.t_end},
+          {"wall_s", s.wall_s},
+          {"resumed", s.resumed},
+          {"eta_max_m", s.eta_max_m},
+          {"roof_force_max_N", s.roof_force_max_N},
+          {"ke_max_J_per_kg", s.ke_max_J_per_kg},
+          {"window_start_s", w.start},
+          {"window_s", w.duration}};
+}
+
+json run_compare(Context& c, const CaseId& k) {
+  const auto an = read_csv(c.out_dir() / c.upstream("analytic/" + k.id())["files"][0].get<std::string>());
+  const auto sp = read_csv(c.out_dir() / ("cases/" + k.id() + "/probes.csv"));
+  // Over the simulated window: the analytic samples inside the SPH run's time span.
+  std::vector<double> t, a_pos, a_neg;
+  const auto& ts = sp.col("t_s");
+  for (std::size_t i = 0; i < an.rows(); ++i)
+    if (an.col("t_s")[i] <= ts.back() + 1e-9) {
+      t.push_back(an.col("t_s")[i]);
+      a_pos.push_back(an.col("eta_probe_pos_m")[i]);
+      a_neg.push_back(an.col("eta_probe_neg_m")[i]);
+    }
+  const auto s_pos = interp(ts, sp.col("eta_pos_m"), t);
+  const auto s_neg = interp(ts, sp.col("eta_neg_m"), t);
+  double sph_max = 0, roof_max = 0, an_max = 0;
+  for (double v : sp.col("eta_pos_m")) sph_max = std::max(sph_max, v);
+  for (double v : sp.col("eta_neg_m")) sph_max = std::max(sph_max, v);
+  for (double v : sp.col("roof_force_N")) roof_max = std::max(roof_max, v);
+  for (std::size_t i = 0; i < t.size(); ++i) an_max = std::max({an_max, a_pos[i], a_neg[i]});
+  const double r_pos = pearson(s_pos, a_pos), r_neg = pearson(s_neg, a_neg);
+  auto safe = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  return {{"corr_pos", safe(r_pos)},
+          {"corr_neg", safe(r_neg)},
+          {"samples", t.size()},
+          {"sph_eta_max_m", sph_max},
+          {"analytic_eta_max_m", an_max},
+          {"sph_roof_force_max_kN", roof_max / 1000},
+          {"window_s", t.empty() ? 0.0 : t.back()}};
+}
+
+/// Period (mean of upward zero-crossing intervals) and damping (log decrement of successive maxima).
+json free_decay_measure(const std::vector<double>& t, const std::vector<double>& eta) {
+  std::vector<double> up, peaks;
+  for (std::size_t i = 1; i < eta.size(); ++i)
+    if (eta[i - 1] < 0 && eta[i] >= 0)
+      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-eta[i - 1]) / (eta[i] - eta[i - 1]));
+  for (std::size_t i = 1; i + 1 < eta.size(); ++i)
+    if (eta[i] > 0 && eta[i] >= eta[i - 1] && eta[i] > eta[i + 1]) peaks.push_back(eta[i]);
+  json out = {{"crossings", up.size()}, {"peaks", peaks.size()}};
+  if (up.size() >= 2) out["period_s"] = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+  if (peaks.size() >= 2 && peaks.back() > 0) {
+    // Logarithmic decrement delta = ln(x_0 / x_n) / n; zeta = delta / sqrt(4 pi^2 + delta^2) (Chopra,
+    // eq. 2.2.3).
+    const double d = std::log(peaks.front() / peaks.back()) / static_cast<double>(peaks.size() - 1);
+    out["damping_ratio"] = d / std::sqrt(4 * kPi * kPi + d * d);
+  }
+  return out;
+}
+
+json run_free_decay(Context& c, const Study& st, const std::string& tank, double fill) {
+  auto cfg = base_config(st.tank(tank).tank, fill, st.solver);
+  cfg.initial_tilt = st.periods.free_decay_amplitude;
+  cfg.duration = st.periods.free_decay_duration;
+  cfg.excitation = solver::Excitation::none();
+  const std::string dir = "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill);
+  run_solver(c, cfg, dir);
+  const auto sp = read_csv(c.out_dir() / (dir + "/probes.csv"));
+  json m = free_decay_measure(sp.col("t_s"), sp.col("eta_pos_m"));
+  m["files"] = {dir + "/probes.csv"};
+  m["tank"] = tank;
+  m["fill_m"] = fill;
+  m["amplitude_m"] = cfg.initial_tilt;
+  m["duration_s"] = cfg.duration;
+  return m;
+}
+
+json solver_inputs(const Study& st) {
+  json j = st.settings_json();
+  json s = json::object();
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key().rfind("solver.", 0) == 0 && it.key() != "solver.concurrent_cases") s[it.key()] = it.value();
+  return s;
+}
+
+}  // namespace
+
+void add_period_tasks(TaskGraph& g, const StageEnv& env) {
+  const Study st = env.study;
+  json in = {{"fills", st.period_fills}, {"tanks", json::array()}};
+  for (const auto& t : st.tanks) in["tanks"].push_back(t.tank.spec());
+  g.add({.id = "periods", .kind = "periods", .inputs = in, .run = [st](Context&) {
+           json out = json::object();
+           for (const auto& t : st.tanks)
+             for (double f : st.period_fills)
+               out[t.name][fill_percent(t.tank, f)] = analytic::sloshing_modes(t.tank, f, 1).at(0).period;
+           return json{{"analytic", out}};
+         }});
+  std::vector<std::pair<std::string, double>> runs;
+  if (st.periods.sph_free_decay) {
+    for (const auto& t : st.tanks)
+      for (double f : st.period_fills) runs.emplace_back(t.name, f);
+  } else if (st.periods.damping_check) {
+    runs.emplace_back(st.tanks.front().name, st.case_fills.front());
+  }
+  json sin = solver_inputs(st);
+  sin.erase("solver.window");
+  sin.erase("solver.window_start");
+  sin.erase("solver.pressure_times");
+  for (const auto& [tank, fill] : runs) {
+    json fin = {{"solver", sin},
+                {"tank", st.tank(tank).tank.spec()},
+                {"fill", fill},
+                {"amplitude", st.periods.free_decay_amplitude},
+                {"duration", st.periods.free_decay_duration}};
+    g.add({.id = "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill),
+           .kind = "freedecay",
+           .inputs = fin,
+           .heavy = true,
+           .run = [st, tank = tank, fill = fill](Context& c) { return run_free_decay(c, st, tank, fill); }});
+  }
+}
+
+void add_case_tasks(TaskGraph& g, const StageEnv& env) {
+  const Study st = env.study;
+  const json sin = solver_inputs(st);
+  for (const auto& k : study_cases(st)) {
+    const json base = {{"tank", st.tank(k.tank).tank.spec()}, {"fill", k.fill}, {"motion", k.motion}};
+    json ain = base;
+    ain["analytic"] = {{"modes", st.analytic.modes}, {"damping", st.analytic.damping}};
+    ain["probe"] = {{"dx", st.solver.dx},
+                    {"coefh", st.solver.coefh},
+                    {"dim", st.solver.dim},
+                    {"window", st.solver.window},
+                    {"window_start", st.solver.window_start}};
+    g.add({.id = "analytic/" + k.id(),
+           .kind = "analytic",
+           .deps = {"motion/" + k.motion},
+           .inputs = ain,
+           .run = [st, k](Context& c) { return run_analytic(c, st, k); }});
+    json sph_in = base;
+    sph_in["solver"] = sin;
+    g.add({.id = "sph/" + k.id(),
+           .kind = "sph",
+           .deps = {"motion/" + k.motion},
+           .inputs = sph_in,
+           .heavy = true,
+           .run = [st, k](Context& c) { return run_sph(c, st, k); }});
+    g.add({.id = "compare/" + k.id(),
+           .kind = "compare",
+           .deps = {"analytic/" + k.id(), "sph/" + k.id()},
+           .inputs = base,
+           .run = [k](Context& c) { return run_compare(c, k); }});
+  }
+}
+
+}  // namespace slosh::pipeline::detail
+
+namespace slosh::pipeline::detail {
+
+json sph_plan(const Study& st) {
+  json out = json::array();
+  for (const auto& k : study_cases(st)) {
+    auto cfg = base_config(st.tank(k.tank).tank, k.fill, st.solver);
+    const auto n = solver::count_particles(cfg);
+    // Time step estimate: dt ~ CFL h / c0 (solver.md section 1; the force limit rarely binds at rest).
+    const double dt = cfg.cfl * cfg.smoothing_length() / cfg.sound_speed();
+    out.push_back({{"case", k.id()}, {"fluid", n.fluid}, {"boundary", n.boundary}, {"dt_estimate_s", dt}});
+  }
+  return out;
+}
+
+}  // namespace slosh::pipeline::detail

@@ -1,0 +1,77 @@
+#pragma once
+// Internal: the stages of `slosh study` as task factories on the generic runner (dag.hpp), and the small
+// helpers they share. Task ids: motion/NAME, spectrum/NAME, periods, freedecay/TANK-FILL,
+// analytic/CASE, sph/CASE, compare/CASE, table1..3, plot/figN, report. CASE = TANK-FILL%-MOTION.
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "slosh/pipeline/dag.hpp"
+#include "slosh/pipeline/study.hpp"
+
+namespace slosh::pipeline::detail {
+
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Where the stages find their inputs.
+struct StageEnv {
+  Study study;
+  std::vector<std::filesystem::path> records_dirs;  ///< --records DIR (in order)
+  std::filesystem::path verify_json;  ///< a verify.json to include ("" = OUT/verify.json if present)
+  int threads = 2;                    ///< the run's thread budget (for the report)
+};
+
+struct CaseId {
+  std::string tank, motion;  ///< names
+  double fill = 0.0;         ///< m
+  std::string pct;           ///< "67"
+  std::string id() const { return tank + "-" + pct + "-" + motion; }
+};
+std::vector<CaseId> study_cases(const Study& s);
+
+/// The stages (each adds its tasks; ids as in the header comment).
+void add_motion_tasks(TaskGraph& g, const StageEnv& env);
+void add_period_tasks(TaskGraph& g, const StageEnv& env);
+void add_case_tasks(TaskGraph& g, const StageEnv& env);
+void add_table_tasks(TaskGraph& g, const StageEnv& env);
+void add_plot_tasks(TaskGraph& g, const StageEnv& env);
+void add_report_task(TaskGraph& g, const StageEnv& env);
+
+/// Per case: particle counts and a time-step estimate (for the ETA printed before a run).
+json sph_plan(const Study& st);
+
+/// A numeric CSV with '#' comment lines and one header row; columns by name.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::string> comments;
+  std::vector<std::vector<double>> cols;
+  const std::vector<double>& col(const std::string& name) const;
+  bool has(const std::string& name) const;
+  std::size_t rows() const { return cols.empty() ? 0 : cols[0].size(); }
+};
+Csv read_csv(const std::filesystem::path& path);
+
+/// Pearson correlation coefficient of two equally long series (NaN if either is constant).
+double pearson(const std::vector<double>& a, const std::vector<double>& b);
+/// y sampled at the times `t` by linear interpolation of (tx, y) (clamped at the ends).
+std::vector<double> interp(const std::vector<double>& tx, const std::vector<double>& y,
+                           const std::vector<double>& t);
+
+/// The paper's published values (paper.md), keyed "rect/northridge" etc. NaN where none.
+double paper_table1(const std::string& tank_label, const std::string& motion);
+double paper_table2(const std::string& tank_label, const std::string& pct);
+struct PaperT3 {
+  double amplitude_m = 0, roof_kN = 0;
+  bool found = false;
+};
+PaperT3 paper_table3(const std::string& tank_label, const std::string& pct, const std::string& motion);
+
+/// "0.7517" / "—" for NaN; fixed digits.
+std::string num(double v, int digits);
+
+/// The settings the presets cannot resolve, and the numerical damping note, for tables and the report.
+std::string resolution_notes(const Study& s);
+
+}  // namespace slosh::pipeline::detail

@@ -1,0 +1,135 @@
+// Study value types: validation, JSON form (the hashed inputs), lookups.
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "settings.hpp"
+#include "slosh/common/error.hpp"
+#include "slosh/common/units.hpp"
+#include "slosh/pipeline/study.hpp"
+
+namespace slosh::pipeline {
+using json = nlohmann::json;
+
+void SynthRecipe::validate(const std::string& w) const {
+  if (!(magnitude >= 3.0 && magnitude <= 8.5)) throw InputError(w + ".magnitude: must be in [3, 8.5]");
+  if (!(distance_km > 0.0 && distance_km <= 70.0))
+    throw InputError(w + ".distance_km: must be in (0, 70] km (G(R) = 1/R holds to 70 km, spectra.md)");
+  if (!(stress_drop_bar > 0.0)) throw InputError(w + ".stress_drop_bar: must be positive");
+  if (!(kappa_s >= 0.0 && kappa_s < 1.0)) throw InputError(w + ".kappa_s: must be in [0, 1) s");
+  if (!(dt > 0.0 && dt <= 0.05)) throw InputError(w + ".dt: must be in (0, 0.05] s");
+  if (!(duration >= 0.0)) throw InputError(w + ".duration: must be >= 0 s");
+}
+
+json SynthRecipe::to_json() const {
+  return {{"magnitude", magnitude},
+          {"distance_km", distance_km},
+          {"stress_drop_bar", stress_drop_bar},
+          {"kappa_s", kappa_s},
+          {"seed", seed},
+          {"dt", dt},
+          {"duration", duration}};
+}
+
+std::string SynthRecipe::describe() const {
+  return fmt::format(
+      "synthetic (stochastic point source, Boore 2003): M {}, R {} km, stress drop {} bar, kappa0 {} s, seed "
+      "{}",
+      magnitude, distance_km, stress_drop_bar, kappa_s, seed);
+}
+
+std::string fill_percent(const Tank& tank, double fill) {
+  return fmt::format("{}", static_cast<int>(std::lround(100.0 * fill / tank.height)));
+}
+
+namespace {
+bool safe_name(const std::string& n) {
+  if (n.empty()) return false;
+  for (unsigned char c : n)
+    if (!(std::isalnum(c) || c == '_')) return false;
+  return true;
+}
+}  // namespace
+
+void Study::validate() const {
+  if (tanks.empty()) throw InputError("no [[tank]] given");
+  if (motions.empty()) throw InputError("no [[motion]] given");
+  if (case_fills.empty()) throw InputError("fills.cases: give at least one fill depth (m)");
+  std::set<std::string> names;
+  for (const auto& t : tanks) {
+    if (!safe_name(t.name))
+      throw InputError(fmt::format("tank name '{}': use letters, digits and _ only", t.name));
+    if (!names.insert(t.name).second) throw InputError(fmt::format("tank name '{}' given twice", t.name));
+    for (double f : case_fills) t.tank.validate_fill(f);
+    for (double f : period_fills) t.tank.validate_fill(f);
+    if (solver.dim == 2 && !t.tank.is_box())
+      throw InputError(
+          fmt::format("solver.dim = 2 is the x-z slice of a box; tank '{}' is a cylinder", t.name));
+  }
+  names.clear();
+  for (const auto& m : motions) {
+    const std::string w = fmt::format("motion '{}' (line {})", m.name, m.line);
+    if (!safe_name(m.name)) throw InputError(fmt::format("{}: name: use letters, digits and _ only", w));
+    if (!names.insert(m.name).second) throw InputError(fmt::format("motion name '{}' given twice", m.name));
+    if (m.file.empty() == !m.synth.has_value())
+      throw InputError(w + ": give exactly one of file = \"NAME\" or synth = { ... }");
+    if (m.fallback && m.synth) throw InputError(w + ": fallback only applies to a file motion");
+    if (!m.units.empty()) parse_accel_unit(m.units);
+    if (m.synth) m.synth->validate(w + ": synth");
+    if (m.fallback) m.fallback->validate(w + ": fallback.synth");
+  }
+  if (processing.scale_pga != "none" && !(parse_acceleration(processing.scale_pga) > 0.0))
+    throw InputError("processing.scale_pga: must be positive or \"none\"");
+  if (processing.baseline != "none" && processing.baseline != "mean" && processing.baseline != "linear")
+    throw InputError("processing.baseline: none, mean or linear");
+  if (!(processing.spectrum_damping >= 0.0 && processing.spectrum_damping < 1.0))
+    throw InputError("processing.spectrum_damping: fraction of critical in [0, 1)");
+  if (processing.filter_low_hz < 0 || processing.filter_high_hz < 0)
+    throw InputError("processing.filter_*: must be >= 0");
+  if (analytic.modes < 1 || analytic.modes > 200) throw InputError("analytic.modes: 1..200");
+  if (!(analytic.damping >= 0.0 && analytic.damping < 1.0)) throw InputError("analytic.damping: in [0, 1)");
+  if (solver.dim != 2 && solver.dim != 3) throw InputError("solver.dim: 2 or 3");
+  if (!(solver.dx > 0.0)) throw InputError("solver.dx: must be positive (m)");
+  if (!(solver.window >= 0.0)) throw InputError("solver.window: must be >= 0 s (0 = the whole record)");
+  if (solver.window_start != "auto") {
+    char* end = nullptr;
+    const double v = std::strtod(solver.window_start.c_str(), &end);
+    if (*end != '\0' || !(v >= 0.0)) throw InputError("solver.window_start: \"auto\" or seconds >= 0");
+  }
+  if (!(solver.output_dt > 0.0)) throw InputError("solver.output_dt: must be positive (s)");
+  if (solver.concurrent_cases < 1) throw InputError("solver.concurrent_cases: at least 1");
+  if (!(periods.free_decay_duration > 0.0)) throw InputError("periods.free_decay_duration: must be positive");
+}
+
+json Study::settings_json() const {
+  json j = json::object();
+  for (const auto& f : detail::fields()) j[f.key] = f.get(*this);
+  json t = json::array();
+  for (const auto& x : tanks) t.push_back({{"name", x.name}, {"label", x.label}, {"spec", x.tank.spec()}});
+  j["tanks"] = t;
+  json m = json::array();
+  for (const auto& x : motions) {
+    json e = {{"name", x.name}, {"label", x.label}, {"file", x.file}, {"units", x.units}, {"note", x.note}};
+    if (x.synth) e["synth"] = x.synth->to_json();
+    if (x.fallback) e["fallback"] = x.fallback->to_json();
+    m.push_back(e);
+  }
+  j["motions"] = m;
+  j["preset"] = preset;
+  return j;
+}
+
+const TankSpec& Study::tank(const std::string& n) const {
+  for (const auto& t : tanks)
+    if (t.name == n) return t;
+  throw InputError("no tank named '" + n + "'");
+}
+
+const MotionSpec& Study::motion(const std::string& n) const {
+  for (const auto& m : motions)
+    if (m.name == n) return m;
+  throw InputError("no motion named '" + n + "'");
+}
+
+}  // namespace slosh::pipeline

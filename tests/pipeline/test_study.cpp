@@ -1,0 +1,119 @@
+// Study files: the bundled study, presets, overrides, and the errors for bad input (file, line, key).
+#include <doctest/doctest.h>
+
+#include "shared_data.hpp"
+#include "slosh/common/error.hpp"
+#include "slosh/pipeline/study.hpp"
+
+using namespace slosh::pipeline;
+
+namespace {
+
+const char* kMinimal = R"(
+[study]
+name = "t"
+
+[[tank]]
+name = "rect"
+spec = "box:L=3,B=3,H=3"
+
+[fills]
+cases = [2.0]
+
+[[motion]]
+name = "kobe"
+file = "kobe.AT2"
+fallback = { synth = { magnitude = 6.9, distance_km = 10, seed = 7 } }
+
+[solver]
+dx = 0.2
+)";
+
+std::string error_of(const std::string& text, const StudyOptions& o = {}) {
+  try {
+    parse_study_text(text, "s.toml", o);
+  } catch (const slosh::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("study: the bundled paper study parses with every preset") {
+  const auto file = slosh::test::source_dir() / "data/studies/paper.toml";
+  for (const char* preset : {"quick", "paper", "smoke"}) {
+    const Study s = parse_study(file, {.preset = preset});
+    CHECK(s.tanks.size() == 2);
+    CHECK(s.case_fills == std::vector<double>{2.00, 2.85});
+    CHECK(s.period_fills == std::vector<double>{1.00, 2.00, 2.55, 2.85});
+    REQUIRE(s.motions.size() == 4);
+    CHECK(s.motion("northridge").units == "m/s2");
+    CHECK(s.motion("northridge").fallback.has_value());
+    CHECK(s.motion("kobe").fallback->magnitude == 6.9);
+    CHECK(s.motion("ston").synth->magnitude == 6.0);
+    CHECK(s.motion("banjaluka").synth->distance_km == 7.0);
+    CHECK(s.processing.spectrum_damping == 0.005);
+  }
+  CHECK(parse_study(file, {.preset = "paper"}).solver.dx == 0.05);
+  CHECK(parse_study(file, {.preset = "quick"}).solver.dx > 0.05);
+}
+
+TEST_CASE("study: defaults, a preset and --set overrides apply in that order") {
+  Study s = parse_study_text(kMinimal, "s.toml", {.preset = "paper"});
+  CHECK(s.solver.dx == 0.05);  // the preset overrides the file
+  s = parse_study_text(kMinimal, "s.toml",
+                       {.preset = "paper", .overrides = {"solver.dx=0.1", "solver.dx = 0.12"}});
+  CHECK(s.solver.dx == 0.12);  // the last --set wins
+  s = parse_study_text(kMinimal, "s.toml",
+                       {.overrides = {"fills.cases=[1.0, 2.5]", "motion.kobe.file=other.AT2",
+                                      "motion.kobe.fallback.synth.seed=9", "processing.scale_pga=0.3g",
+                                      "tank.rect.spec=box:L=2,B=1,H=3"}});
+  CHECK(s.case_fills == std::vector<double>{1.0, 2.5});
+  CHECK(s.motion("kobe").file == "other.AT2");
+  CHECK(s.motion("kobe").fallback->seed == 9);
+  CHECK(s.processing.scale_pga == "0.3g");
+  CHECK(s.tanks[0].tank.length == 2.0);
+  CHECK(s.analytic.damping == 0.005);  // untouched default
+}
+
+TEST_CASE("study: a study file may define or extend presets") {
+  const std::string text = std::string(kMinimal) + R"(
+[presets.tiny]
+notes = "for this test"
+[presets.tiny.solver]
+dx = 0.4
+window = 1.5
+)";
+  const Study s = parse_study_text(text, "s.toml", {.preset = "tiny"});
+  CHECK(s.solver.dx == 0.4);
+  CHECK(s.solver.window == 1.5);
+  CHECK(s.preset_notes["tiny"] == "for this test");
+  CHECK(parse_study_text(text, "s.toml", {.preset = "quick"}).solver.dx != 0.4);
+}
+
+TEST_CASE("study errors name the file, line and key") {
+  auto with = [](const std::string& extra) { return std::string(kMinimal) + extra; };
+  // kMinimal is 18 lines (the first empty), so appended text starts at line 19.
+  CHECK(error_of(with("dxx = 1\n")) == "s.toml:19: unknown key 'dxx' in [solver]");
+  CHECK(error_of(with("[solverx]\na = 1\n")).find("s.toml:19: unknown key 'solverx'") == 0);
+  CHECK(error_of(with("cfl = \"big\"\n")) == "s.toml:19: solver.cfl: expected a number, got a string");
+  CHECK(error_of(with("[analytic]\nmodes = 2.5\n")) == "s.toml:20: analytic.modes: expected an integer");
+  CHECK(error_of(with("[[motion]]\nname = \"x\"\nsynth = { magnitude = 6, distance = 3 }\n"))
+            .find("s.toml:21: motion.synth: unknown key 'distance' in synth") == 0);
+  CHECK(error_of(with("[[motion]]\nname = \"y\"\nfiel = \"a\"\n"))
+            .find("s.toml:21: unknown key 'fiel' in [[motion]]") == 0);
+  CHECK(error_of("[[tank]]\nname = \"t\"\nspec = \"box:L=3\"\n").find("s.toml:3: tank.spec: tank spec") == 0);
+  CHECK(error_of("a = [1,\n").find("s.toml:") == 0);  // TOML syntax error with its position
+  // Values checked by validate() name the key.
+  CHECK(error_of(with("[processing]\nbaseline = \"cubic\"\n")).find("processing.baseline") !=
+        std::string::npos);
+  CHECK(error_of(std::string(kMinimal), {.overrides = {"fills.cases=[3.5]"}}).find("above the roof") !=
+        std::string::npos);
+  CHECK(error_of(kMinimal, {.overrides = {"solver.dxx=1"}}).find("unknown setting 'solver.dxx'") !=
+        std::string::npos);
+  CHECK(error_of(kMinimal, {.overrides = {"solver.dx"}}).find("not KEY=VALUE") != std::string::npos);
+  CHECK(error_of(kMinimal, {.preset = "nope"}).find("unknown preset 'nope'") != std::string::npos);
+  CHECK(error_of(kMinimal, {.overrides = {"motion.kobe.synth.magnitude=6"}}).find("exactly one of file") !=
+        std::string::npos);
+}

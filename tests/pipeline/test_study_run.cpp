@@ -1,0 +1,114 @@
+// End-to-end: `slosh study` as a user runs it. Validation (needs ../shared/records for the real-record case);
+// budget: the smoke preset, a few minutes on 2 cores.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include "shared_data.hpp"
+#include "slosh/common/io.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("slosh-study-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+/// Runs the slosh binary with `args`; stderr goes to `err`. Returns the exit status.
+int run_slosh(const std::string& args, const fs::path& err) {
+  const std::string cmd = std::string("'") + SLOSH_BIN + "' " + args + " 2> '" + err.string() + "'";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/// Rows of a CSV as maps column -> cell (no quoted commas in the columns we read).
+std::vector<std::map<std::string, std::string>> rows(const fs::path& p) {
+  std::vector<std::map<std::string, std::string>> out;
+  const auto lines = slosh::read_lines(p);
+  REQUIRE(!lines.empty());
+  std::vector<std::string> head;
+  std::stringstream hs(lines[0]);
+  for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::stringstream ss(lines[i]);
+    std::map<std::string, std::string> r;
+    std::size_t k = 0;
+    for (std::string c; std::getline(ss, c, ',') && k < head.size(); ++k) r[head[k]] = c;
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("study smoke with the real records: every table row, real Kobe and Northridge, reuse on rerun") {
+  const fs::path records = slosh::test::require_shared("records");
+  const fs::path out = fresh("smoke"), err = out.string() + ".err";
+  const std::string args = "study --preset smoke --quiet --threads 2 --records '" + records.string() +
+                           "' --out '" + out.string() + "'";
+  const int rc = run_slosh(args, err);
+  MESSAGE("stderr: " << slosh::read_text_file(err));
+  REQUIRE(rc == 0);
+  const auto t1 = rows(out / "tables/table1.csv"), t2 = rows(out / "tables/table2.csv"),
+             t3 = rows(out / "tables/table3.csv");
+  // The bundled study: 4 motions x 2 tanks at 67 % (Table 1), 4 fills x 2 tanks (Table 2), 16 cases (Table
+  // 3).
+  CHECK(t1.size() == 8);
+  CHECK(t2.size() == 8);
+  CHECK(t3.size() == 16);
+  for (const auto* t : {&t1, &t3})
+    for (const auto& r : *t) {
+      CHECK(r.at("status") == "ok");
+      const bool real = r.at("motion") == "kobe" || r.at("motion") == "northridge";
+      CHECK(r.at("motion_source") == (real ? "record" : "synthetic"));
+    }
+  for (const auto& r : t1)
+    MESSAGE(r.at("tank") << " " << r.at("motion") << " r = " << r.at("corr_sph_analytic") << " (paper "
+                         << r.at("corr_paper") << ")");
+  const std::string html = slosh::read_text_file(out / "report.html");
+  CHECK(html.find("Table 1") != std::string::npos);
+  CHECK(html.find("Table 3") != std::string::npos);
+  std::size_t imgs = 0;
+  for (std::size_t p = html.find("data:image/png;base64,"); p != std::string::npos;
+       p = html.find("data:image/png;base64,", p + 1))
+    ++imgs;
+  CHECK(imgs == 10);  // Figs. 3, 4, 7, 8, 11-16
+  // A second run reuses everything.
+  REQUIRE(run_slosh(args, err) == 0);
+  const json m = json::parse(slosh::read_text_file(out / "manifest.json"));
+  std::size_t reused = 0;
+  for (const auto& [id, t] : m["tasks"].items()) reused += t["status"] == "reused";
+  CHECK(reused == m["tasks"].size());
+  fs::remove_all(out);
+  fs::remove(err);
+}
+
+TEST_CASE("study without --records uses the synthetic fallbacks, loudly") {
+  const fs::path out = fresh("fallback"), err = out.string() + ".err";
+  // Only the motions and Fig. 3: the fallback decision is the motion stage's.
+  const int rc =
+      run_slosh("study --preset smoke --quiet --only 'motion/*' --out '" + out.string() + "'", err);
+  const std::string e = slosh::read_text_file(err);
+  MESSAGE("stderr: " << e);
+  REQUIRE(rc == 0);
+  CHECK(e.find("motion/kobe") != std::string::npos);
+  CHECK(e.find("SYNTHETIC FALLBACK") != std::string::npos);
+  const json m = json::parse(slosh::read_text_file(out / "manifest.json"));
+  CHECK(m["tasks"]["motion/kobe"]["outputs"]["fallback"] == true);
+  CHECK(m["tasks"]["motion/northridge"]["outputs"]["fallback"] == true);
+  CHECK(m["tasks"]["motion/ston"]["outputs"]["fallback"] == false);
+  CHECK(m["tasks"]["motion/ston"]["outputs"]["synthetic"] == true);
+  CHECK(slosh::read_text_file(out / "motions/kobe.csv").find("SYNTHETIC FALLBACK") != std::string::npos);
+  fs::remove_all(out);
+  fs::remove(err);
+}
