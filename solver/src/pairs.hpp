@@ -55,8 +55,12 @@ struct Rab {
   }
 };
 
-/// Visits b in [b0, b1) in lane blocks; op.template lane<Moving>(acc, j, b, in, dr, r2) accumulates into the
-/// per-lane sums `acc` (a separate object from the read-only op, so loads from the op are hoisted).
+/// Visits b in [b0, b1): a cheap first pass computes r_ab for every candidate and compacts those inside the
+/// support (r < 2h) into a small buffer; the second pass hands them, kLanes at a time, to the interaction
+/// "op", which accumulates into per-lane sums `acc` (a separate object from the read-only op, so loads from
+/// the op are hoisted). Compacting first means the full pair physics runs only on real neighbours (about 1
+/// candidate in 6 with cells of side 2h) while both passes stay branch-free and vectorisable. The order of
+/// the sums depends only on the particle order, never on the thread count.
 template <int D, bool Moving, class Op, class Acc>
 [[gnu::always_inline]] inline void for_range(const std::array<const double*, D>& xb, std::size_t b0,
                                              std::size_t b1, const Vec<D>& xa, double rc2, const Op& op,
@@ -65,24 +69,32 @@ template <int D, bool Moving, class Op, class Acc>
   const double* __restrict x1 = xb[1];
   const double* __restrict x2 = xb[D - 1];
   const double xa0 = xa[0], xa1 = xa[1], xa2 = xa[D - 1];
-  for (std::size_t k = b0; k < b1; k += kLanes) {
-    // The support radius per lane, -1 for lanes past the range (a compare on doubles keeps the loop
-    // branch-free so that it vectorises).
-    double lim[kLanes];
-    for (std::size_t j = 0; j < kLanes; ++j) lim[j] = k + j < b1 ? rc2 : -1.0;
-#ifdef SLOSH_OMP_SIMD
-#pragma omp simd
-#endif
-    for (std::size_t j = 0; j < kLanes; ++j) {
-      const std::size_t b = k + j;
-      // r_ab as three scalars (an array here would be privatised per lane in memory, which stops the
-      // vectoriser); in 2D the middle component is unused.
+  constexpr std::size_t kChunk = 128;
+  for (std::size_t c0 = b0; c0 < b1; c0 += kChunk) {
+    const std::size_t c1 = c0 + kChunk < b1 ? c0 + kChunk : b1;
+    std::size_t idx[kChunk];
+    double e0[kChunk], e1[kChunk], e2[kChunk], rr[kChunk];
+    std::size_t n = 0;
+    for (std::size_t b = c0; b < c1; ++b) {
+      // r_ab as three scalars; in 2D the middle component is unused.
       const double d0 = xa0 - x0[b];
       const double d1 = D == 3 ? xa1 - x1[b] : 0.0;
       const double d2 = xa2 - x2[b];
       const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-      const bool in = r2 < lim[j];
-      op.template lane<Moving>(acc, j, b, in, Rab<D>{d0, d1, d2}, r2);
+      idx[n] = b, e0[n] = d0, e1[n] = d1, e2[n] = d2, rr[n] = r2;
+      n += r2 < rc2 ? 1 : 0;
+    }
+    if (n == 0) continue;
+    for (std::size_t k = 0; k < n; k += kLanes) {
+#ifdef SLOSH_OMP_SIMD
+#pragma omp simd
+#endif
+      for (std::size_t j = 0; j < kLanes; ++j) {
+        // Lanes past n repeat the first neighbour with a zero mask (finite values, no contribution).
+        const bool in = k + j < n;
+        const std::size_t i = in ? k + j : 0;
+        op.template lane<Moving>(acc, j, idx[i], in, Rab<D>{e0[i], e1[i], e2[i]}, rr[i]);
+      }
     }
   }
 }

@@ -1,0 +1,345 @@
+// SPH verification cases (solver.md §6): hydrostatic tank at rest; free decay of a first-mode tilt (period
+// against the linear period, logarithmic-decrement damping against water's 0.5 %, convergence over three
+// resolutions); small-amplitude harmonic forcing against the analytic modal solution.
+// Resolutions per level are chosen for the budgets (quick: CI, <= 6 min on 2 cores; full: <= 2 h) and
+// recorded in each case's settings.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "slosh/analytic/modal.hpp"
+#include "slosh/common/io.hpp"
+#include "slosh/common/units.hpp"
+#include "sph_common.hpp"
+
+namespace slosh::pipeline::verify {
+namespace {
+
+using sph::config;
+using sph::series;
+
+std::string sim_id(const solver::SimulationConfig& c, const std::string& kind) {
+  return fmt::format("{}-{}-dx{}", sph::geometry_name(c), kind, id_number(c.dx));
+}
+
+// ------------------------------------------------------------------------------------------ hydrostatic
+
+/// solver.md §6 test 3: after 2 s at rest, bottom pressure within 2 % of rho0 g D, no particle moves more
+/// than 0.1 dx, none leaves, mass exact.
+CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
+  const SimRun& r = env.sim(id);
+  const double D = r.run_json.at("model_tank").at("still_depth_m").get<double>();
+  const double rho0 = r.config.rho0, g = r.config.gravity;
+  const double mass = r.probes.mass.front();
+  // Effective base area = liquid volume / D (the lattice's; exactly L B for a box), per metre in 2D.
+  const double area = mass / (rho0 * D);
+  CaseOutput out;
+  // bottom_force_N is the vertical force of the liquid on the bottom (negative: downward).
+  const double pb = -r.health.bottom_force.back() / area;
+  out.rows.push_back(rel_row(fmt::format("mean bottom pressure at t = {} s", r.probes.t.back()), pb,
+                             rho0 * g * D, 0.02, "Pa",
+                             "rho0 g D (hydrostatics); tolerance solver.md §6 test 3"));
+  // Wall profile at t = 2 s (Shepard-interpolated from the liquid, one h inside the wall): the lowest point
+  // at least 2h above the bottom, where the kernel support lies inside the liquid vertically (closer to the
+  // bottom the interpolation sees only the liquid above and reads low by construction).
+  const auto prof = r.dir / fmt::format("pressure_t{:.3f}.csv", r.config.duration);
+  const double h = r.config.smoothing_length();
+  if (std::filesystem::exists(prof)) {
+    for (const auto& l : read_lines(prof)) {
+      if (l.empty() || l[0] == '#' || l[0] == 'z') continue;
+      const double z = std::stod(l), p = std::stod(l.substr(l.find(',') + 1));
+      if (z < 2 * h) continue;
+      out.rows.push_back(
+          rel_row(fmt::format("wall pressure at z = {:.3f} m (lowest point >= 2h), t = 2 s", z), p,
+                  rho0 * g * (D - z), 0.02, "Pa", "rho0 g (D - z); tolerance solver.md §6 test 3"));
+      break;
+    }
+  }
+  double disp = 0;
+  for (double v : r.health.max_disp) disp = std::max(disp, v);
+  out.rows.push_back(max_row("max particle displacement / dx over 2 s", disp / r.config.dx, 0.1, "",
+                             "solver.md §6 test 3 (no particle moves more than 0.1 dx)"));
+  sph::mass_rows(r, out.rows, "at rest");
+  auto& p = out.figure.emplace().panels.emplace_back();
+  out.figure->title =
+      fmt::format("Hydrostatic tank at rest: {}, dx = {} m", r.config.tank.spec(), r.config.dx);
+  std::vector<double> pbt, ref;
+  for (double f : r.health.bottom_force) pbt.push_back(-f / area), ref.push_back(rho0 * g * D);
+  p.xlabel = "t (s)", p.ylabel = "mean bottom pressure (Pa)";
+  p.series = {series("SPH", r.health.t, pbt), series("rho0 g D", r.health.t, ref)};
+  out.settings = {{"tank", r.config.tank.spec()},
+                  {"fill_m", r.config.fill},
+                  {"dim", r.config.dim},
+                  {"dx_m", r.config.dx},
+                  {"duration_s", r.config.duration},
+                  {"particles", r.run_json["particles"]}};
+  return out;
+}
+
+Case rest_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx) {
+  auto cfg = config(tank, fill, dim, dx, 2.0);
+  cfg.track_displacement = true;
+  cfg.pressure_times = {2.0};
+  const std::string id = sim_id(cfg, "rest");
+  Case c;
+  c.id = cid;
+  c.group = "sph";
+  c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m", dim, tank, dx);
+  c.sims = {{id, cfg}};
+  c.settings = {{"tank", tank}, {"fill_m", fill}, {"dim", dim}, {"dx_m", dx}};
+  c.run = [id](const CaseEnv& env) { return run_rest(env, id); };
+  return c;
+}
+
+// ------------------------------------------------------------------------------------------- free decay
+
+struct DecaySpec {
+  std::string id, tank;
+  double fill = 1.0, amplitude = 0.03, periods = 2.5, finest_rtol = 0.03;
+  int dim = 2;
+  std::vector<double> dxs;  ///< coarse to fine
+  std::string tol_source;
+};
+
+/// Free decay after a resonant pulse: one cycle a_g = a0 sin(2 pi t/T1), then nothing; the oscillation is
+/// analysed from t = T1 on. (A released initial tilt, --initial-tilt, is not used: the solver stretches the
+/// liquid columns without moving mass, so the released surface carries no mass excess and the run shows a
+/// residual tilt, a period 9-10 % short and damping 0.2-0.3 at dx = 0.075-0.15 m; see the report.)
+/// a0 from the target wall amplitude A: after one resonant cycle eta(wall) ~ (L/2) 0.81 pi a0/g (§2.1
+/// resonance).
+solver::SimulationConfig decay_config(const DecaySpec& s, double dx) {
+  auto cfg = config(s.tank, s.fill, s.dim, dx, 1.0);
+  const double T1 = sph::linear_period(cfg);
+  const double a0 = s.amplitude * kGravity / (cfg.tank.half_extent_x() * 0.81 * kPi);
+  TimeSeries pulse;
+  pulse.dt = 0.001;
+  for (double t = 0; t <= T1 + 1e-12; t += pulse.dt) pulse.values.push_back(a0 * std::sin(2 * kPi * t / T1));
+  pulse.values.back() = 0.0;
+  cfg.excitation =
+      solver::Excitation::from_record(pulse, fmt::format("pulse:one cycle a0={:.4f}m/s2,T={:.4f}s", a0, T1));
+  cfg.duration = std::ceil((1.0 + s.periods) * T1 * 10.0) / 10.0;
+  return cfg;
+}
+
+/// The decay part of a run (t >= T1, after the pulse).
+DecayFit decay_after_pulse(const SimRun& r, double T1) {
+  Probes p = r.probes;
+  Probes q;
+  for (std::size_t i = 0; i < p.t.size(); ++i)
+    if (p.t[i] >= T1)
+      q.t.push_back(p.t[i]), q.eta_pos.push_back(p.eta_pos[i]), q.eta_neg.push_back(p.eta_neg[i]);
+  SimRun part;
+  part.probes = q;
+  return sph::decay_of(part, T1);
+}
+
+void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std::vector<double>& t_lin,
+                CaseOutput& out) {
+  std::vector<double> err, zeta;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const double dx = s.dxs[i];
+    const bool finest = i + 1 == fits.size();
+    Row r =
+        finest ? rel_row(fmt::format("free-decay period, dx = {} m (finest)", dx), fits[i].period, t_lin[i],
+                         s.finest_rtol, "s", "linear period analytic.md §2.2/§2.3; tolerance " + s.tol_source)
+               : info_row(fmt::format("free-decay period, dx = {} m", dx), fits[i].period, t_lin[i], "s",
+                          "linear period analytic.md §2.2/§2.3 (reported)");
+    r.note = fmt::format("{} zero crossings, error {:+.2f} %", fits[i].crossings.size(),
+                         100 * (fits[i].period / t_lin[i] - 1));
+    out.rows.push_back(r);
+    Row z =
+        info_row(fmt::format("free-decay damping ratio (log decrement), dx = {} m", dx), fits[i].damping,
+                 0.005, "", "water 0.5 % (solver.md §1 'Numerical damping'): reported, numerical damping");
+    z.note = fmt::format("{} half-cycle peaks", fits[i].peak_a.size());
+    out.rows.push_back(z);
+    err.push_back(std::abs(fits[i].period / t_lin[i] - 1));
+    zeta.push_back(fits[i].damping);
+  }
+  if (fits.size() < 3) return;
+  // Convergence: error of the period ~ C dx^p. Pass bound p >= 0.5 (the error must clearly fall with dx;
+  // WCSPH with the cubic kernel is at best second order, solver.md §6 test 4 asks it to fall below 2 %).
+  const auto pf = fit_power_law(s.dxs, err);
+  Row o = min_row("observed order of the period error (fit of log error vs log dx)", pf.order, 0.5, "",
+                  "convergence study over 3 resolutions (issue 7); bound: error falls at order >= 0.5");
+  o.note = fmt::format("errors {:.3f} / {:.3f} / {:.3f} % at dx = {} / {} / {} m", 100 * err[0], 100 * err[1],
+                       100 * err[2], s.dxs[0], s.dxs[1], s.dxs[2]);
+  out.rows.push_back(o);
+  // Damping: artificial viscosity nu ~ alpha h c0 / 10 grows with dx (solver.md §1), so the measured
+  // damping must fall with dx (stated bound: fitted order > 0).
+  const auto zf = fit_power_law(s.dxs, zeta);
+  Row q = min_row("observed order of the damping ratio vs dx (must fall with dx)", zf.order, 0.0, "",
+                  "solver.md §1 'Numerical damping' (nu ~ alpha h c0/10 grows with dx); bound order > 0");
+  q.note = fmt::format("zeta {:.4f} / {:.4f} / {:.4f}", zeta[0], zeta[1], zeta[2]);
+  out.rows.push_back(q);
+}
+
+CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
+  CaseOutput out;
+  std::vector<DecayFit> fits;
+  std::vector<double> t_lin;
+  auto& fig = out.figure.emplace();
+  fig.title = fmt::format("Free decay after a one-cycle resonant pulse, {}D {}, fill {} m (target {} m)",
+                          s.dim, s.tank, s.fill, s.amplitude);
+  auto& p = fig.panels.emplace_back();
+  p.xlabel = "t (s)", p.ylabel = "(eta+ - eta-)/2 (m)";
+  json res = json::array();
+  for (double dx : s.dxs) {
+    const auto cfg = decay_config(s, dx);
+    const SimRun& r = env.sim(sim_id(cfg, "decay"));
+    fits.push_back(decay_after_pulse(r, sph::linear_period(cfg)));
+    t_lin.push_back(sph::linear_period(cfg));
+    p.series.push_back(series(fmt::format("SPH dx = {} m", dx), r.probes.t, antisymmetric(r.probes)));
+    p.series.push_back(series(fmt::format("baseline dx = {} m", dx), r.probes.t,
+                              moving_average(r.probes.t, antisymmetric(r.probes), sph::linear_period(cfg))));
+    sph::mass_rows(r, out.rows, fmt::format("dx = {} m", dx));
+    res.push_back({{"dx_m", dx},
+                   {"duration_s", cfg.duration},
+                   {"particles", r.run_json["particles"]},
+                   {"steps", r.run_json["steps"]},
+                   {"wall_s", r.wall_s}});
+  }
+  decay_rows(s, fits, t_lin, out);
+  // The linear response with the finest run's measured damping, for the eye.
+  const double zf = std::isfinite(fits.back().damping) ? fits.back().damping : 0.0;
+  const double w = 2 * kPi / t_lin.back();
+  std::vector<double> t, y;
+  for (double ti = 0; ti <= decay_config(s, s.dxs.back()).duration - t_lin.back(); ti += 0.01)
+    t.push_back(ti + t_lin.back()), y.push_back(-s.amplitude * std::exp(-zf * w * ti) * std::sin(w * ti));
+  p.series.push_back(series(fmt::format("linear, T = {:.4f} s, zeta = {:.3f}", t_lin.back(), zf), t, y));
+  out.settings = {{"tank", s.tank},
+                  {"fill_m", s.fill},
+                  {"dim", s.dim},
+                  {"amplitude_m", s.amplitude},
+                  {"resolutions", res}};
+  return out;
+}
+
+Case decay_case(const DecaySpec& s) {
+  Case c;
+  c.id = s.id;
+  c.group = "sph";
+  c.title = fmt::format("Free decay: period, damping{}, {}D {}", s.dxs.size() >= 3 ? ", convergence" : "",
+                        s.dim, s.tank);
+  for (double dx : s.dxs) {
+    const auto cfg = decay_config(s, dx);
+    c.sims.push_back({sim_id(cfg, "decay"), cfg});
+  }
+  c.settings = {
+      {"tank", s.tank}, {"fill_m", s.fill}, {"dim", s.dim}, {"dx_m", s.dxs}, {"amplitude_m", s.amplitude}};
+  c.run = [s](const CaseEnv& env) { return run_decay(env, s); };
+  return c;
+}
+
+// ------------------------------------------------------------------------------------------- harmonic
+
+/// solver.md §6 test 5: small harmonic base motion away from resonance (f = 0.7 f1), wall elevation
+/// against the analytic modal solution (analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the SPH probe's
+/// x), correlation >= 0.95 and peak within 10 % over the first 10 s.
+CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
+  const SimRun& r = env.sim(id);
+  const auto& c = r.config;
+  TimeSeries ag;
+  ag.dt = 0.005;
+  for (double t = 0; t <= c.duration + 1e-9; t += ag.dt) ag.values.push_back(c.excitation.at(t));
+  analytic::ModalOptions mo;
+  mo.modes = 8;
+  const double px = r.run_json.at("model_tank").at("probe_x_m").get<double>();
+  const double D = r.run_json.at("model_tank").at("still_depth_m").get<double>();
+  Tank tank = c.tank;
+  if (tank.is_box()) tank.length = 2 * r.run_json.at("model_tank").at("half_length_x_m").get<double>();
+  const auto an = analytic::wall_elevation(tank, D, ag, mo, px, 0.0);
+  std::vector<double> ta(an.size());
+  for (std::size_t i = 0; i < ta.size(); ++i) ta[i] = i * ag.dt;
+  const auto an_p = interp(ta, an, r.probes.t);
+  const auto s = slice(r.probes.t, r.probes.eta_pos, 0.0, 10.0), a = slice(r.probes.t, an_p, 0.0, 10.0);
+  CaseOutput out;
+  out.rows.push_back(min_row("correlation of eta(+x wall) with the modal solution, 0-10 s", pearson(s, a),
+                             0.95, "",
+                             "analytic.md §4 recipe 2 (8 modes, zeta 0.5 %); bound solver.md §6 test 5"));
+  out.rows.push_back(rel_row("peak |eta(+x wall)|, 0-10 s", max_abs(s), max_abs(a), 0.10, "m",
+                             "analytic modal solution at the probe x; tolerance solver.md §6 test 5"));
+  sph::mass_rows(r, out.rows, "harmonic");
+  auto& p = out.figure.emplace().panels.emplace_back();
+  out.figure->title = fmt::format("Harmonic base motion {}, {}D {}, dx = {} m", c.excitation.label, c.dim,
+                                  c.tank.spec(), c.dx);
+  p.xlabel = "t (s)", p.ylabel = "eta at +x wall (m)";
+  p.series = {series("SPH", r.probes.t, r.probes.eta_pos),
+              series("analytic (8 modes, zeta 0.5 %)", r.probes.t, an_p)};
+  out.settings = {
+      {"tank", c.tank.spec()},        {"fill_m", c.fill},         {"dim", c.dim},   {"dx_m", c.dx},
+      {"motion", c.excitation.label}, {"duration_s", c.duration}, {"probe_x_m", px}};
+  return out;
+}
+
+Case harmonic_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx) {
+  auto cfg = config(tank, fill, dim, dx, 10.0);
+  const double f = 0.7 / sph::linear_period(cfg);
+  cfg.excitation = solver::Excitation::harmonic(0.015 * kGravity, f);
+  cfg.excitation.label = fmt::format("harmonic:a0=0.015g,f={:.4f}", f);
+  const std::string id = sim_id(cfg, "harmonic");
+  Case c;
+  c.id = cid;
+  c.group = "sph";
+  c.title =
+      fmt::format("Harmonic base motion (0.015 g, 0.7 f1) against the modal solution, {}D {}", dim, tank);
+  c.sims = {{id, cfg}};
+  c.settings = {{"tank", tank}, {"fill_m", fill}, {"dim", dim}, {"dx_m", dx}, {"a0_g", 0.015}, {"f_hz", f}};
+  c.run = [id](const CaseEnv& env) { return run_harmonic_sph(env, id); };
+  return c;
+}
+
+}  // namespace
+
+std::vector<Case> sph_exec_cases(Level level);  // cases_sph_exec.cpp
+
+std::vector<Case> sph_cases(Level level) {
+  const bool quick = level == Level::Quick;
+  // 2D: the x-z slice of a 3 m box, fill 0.9 m (D/L = 0.3), roof 1.2 m (the roof is not reached).
+  // quick L/dx = 20, 30, 40; full L/dx = 30, 60, 80 (solver.md §6 test 4: 2 % at L/dx >= 60).
+  const std::string box2d = "box:L=3,B=3,H=1.2";
+  // Narrow 3D box: 2 m long, two particles wide at dx = 0.1 m; cylinder R = 0.8 m.
+  const std::string box3d = "box:L=2,B=0.2,H=0.9", cyl = "cylinder:R=0.8,H=0.8";
+  std::vector<Case> cs;
+  cs.push_back(rest_case("sph.box2d.hydrostatic", box2d, 0.9, 2, 0.1));
+  cs.push_back(rest_case("sph.box3d.hydrostatic", "box:L=0.8,B=0.3,H=0.7", 0.5, 3, 0.1));
+  cs.push_back(rest_case("sph.cyl3d.hydrostatic", "cylinder:R=0.6,H=0.7", 0.5, 3, 0.1));
+  DecaySpec d2{"sph.box2d.decay",
+               box2d,
+               0.9,
+               0.03,
+               2.5,
+               0.03,
+               2,
+               {0.15, 0.1, 0.075},
+               "3 % (solver.md §6 test 4 coarse bound; quick's finest L/dx = 40 < 60)"};
+  if (!quick)
+    d2.dxs = {0.1, 0.05, 0.0375}, d2.finest_rtol = 0.02,
+    d2.tol_source = "2 % (solver.md §6 test 4, L/dx >= 60)";
+  cs.push_back(decay_case(d2));
+  DecaySpec d3{
+      "sph.box3d.decay", box3d, 0.7, 0.03, 2.0, 0.03, 3, {0.1}, "3 % (solver.md §6 test 4, 3D coarse)"};
+  if (!quick) d3.dxs = {0.1, 0.0667, 0.05}, d3.tank = "box:L=2,B=0.2,H=0.9";
+  cs.push_back(decay_case(d3));
+  if (!quick) {
+    DecaySpec dc{"sph.cyl3d.decay",
+                 cyl,
+                 0.6,
+                 0.03,
+                 2.0,
+                 0.03,
+                 3,
+                 {0.1, 0.08, 0.0667},
+                 "3 % (solver.md §6 test 4, 3D coarse)"};
+    cs.push_back(decay_case(dc));
+  }
+  cs.push_back(harmonic_case("sph.box2d.harmonic", box2d, 0.9, 2, quick ? 0.1 : 0.05));
+  if (!quick) {
+    cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
+    cs.push_back(harmonic_case("sph.cyl3d.harmonic", cyl, 0.6, 3, 0.1));
+  }
+  for (auto& c : sph_exec_cases(level)) cs.push_back(std::move(c));
+  return cs;
+}
+
+}  // namespace slosh::pipeline::verify

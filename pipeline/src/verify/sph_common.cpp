@@ -1,0 +1,68 @@
+// Shared pieces of the SPH cases (sph_common.hpp).
+#include "sph_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "slosh/common/units.hpp"
+
+namespace slosh::pipeline::verify::sph {
+
+solver::SimulationConfig config(const std::string& tank, double fill, int dim, double dx, double duration) {
+  solver::SimulationConfig c;
+  c.tank = Tank::parse(tank);
+  c.fill = fill;
+  c.dim = dim;
+  c.dx = dx;
+  c.duration = duration;
+  c.output_dt = 0.01;
+  c.pressure_series_dt = 0.0;  // the low-rate pressure series is not used here
+  c.checkpoint_minutes = 0.0;  // only the final checkpoint
+  c.quiet = true;
+  return c;
+}
+
+double linear_period(const solver::SimulationConfig& c) {
+  const double depth = std::lround(c.fill / c.dx) * c.dx;
+  double k = 0;
+  if (c.tank.is_box())
+    k = kPi / (std::lround(c.tank.length / c.dx) * c.dx);
+  else
+    k = j1p_zero(1) / c.tank.radius;
+  return 2 * kPi / std::sqrt(kGravity * k * std::tanh(k * depth));
+}
+
+std::string geometry_name(const solver::SimulationConfig& c) {
+  if (c.dim == 2) return "box2d";
+  return c.tank.is_box() ? "box3d" : "cyl3d";
+}
+
+void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& label) {
+  const auto& m = run.probes.mass;
+  double drift = 0;
+  for (double v : m) drift = std::max(drift, std::abs(v - m.front()));
+  rows.push_back(max_row(label + ": liquid mass drift max |m(t) - m(0)| / m(0)",
+                         m.empty() ? kNaN : drift / m.front(), 1e-12, "",
+                         "solver.md §6 test 3 (mass exact: fixed particle masses, none may leave)"));
+  double outside = 0;
+  for (double v : run.health.outside) outside = std::max(outside, v);
+  rows.push_back(abs_row(label + ": particles outside the tank (max over the run)",
+                         run.health.outside.empty() ? kNaN : outside, 0.0, 0.0, "",
+                         "solver.md §6 test 3 (none leaves)"));
+}
+
+DecayFit decay_of(const SimRun& run, double period) {
+  const auto s = antisymmetric(run.probes);
+  const auto base = moving_average(run.probes.t, s, period);
+  std::vector<double> d(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) d[i] = s[i] - base[i];
+  return fit_free_decay(run.probes.t, d);
+}
+
+plot::Series series(std::string label, std::vector<double> x, std::vector<double> y, std::string style) {
+  return plot::Series{std::move(label), std::move(x), std::move(y), std::move(style)};
+}
+
+}  // namespace slosh::pipeline::verify::sph

@@ -1,0 +1,212 @@
+// Unit tests of the verification harness (pipeline/src/verify): judgement of rows, formatting, the
+// verify.json schema, that a wrong expected value fails the run, --only filtering, and the signal analysis.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "internal.hpp"
+#include "slosh/common/io.hpp"
+#include "slosh/common/units.hpp"
+#include "slosh/pipeline/verify.hpp"
+
+namespace v = slosh::pipeline::verify;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path p =
+      fs::temp_directory_path() / ("slosh-verify-test-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+v::Case toy_case(const std::string& id, double measured, double expected) {
+  v::Case c;
+  c.id = id;
+  c.group = "toy";
+  c.title = "toy " + id;
+  c.run = [measured, expected](const v::CaseEnv&) {
+    v::CaseOutput o;
+    o.rows.push_back(v::rel_row("value", measured, expected, 1e-3, "m", "test"));
+    return o;
+  };
+  return c;
+}
+
+v::VerifyOptions toy_options(const std::string& name) {
+  v::VerifyOptions o;
+  o.out_dir = temp_dir(name);
+  o.threads = 2;
+  o.quiet = true;
+  o.plots = false;
+  o.shared_dir = o.out_dir / "no-shared-here";
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("judge: rel, abs, min, max, info and NaN") {
+  CHECK(v::rel_row("q", 1.0005, 1.0, 1e-3, "", "").status == v::Status::Pass);
+  CHECK(v::rel_row("q", 1.002, 1.0, 1e-3, "", "").status == v::Status::Fail);
+  CHECK(v::abs_row("q", 0.51, 0.5, 0.02, "", "").status == v::Status::Pass);
+  CHECK(v::abs_row("q", 0.53, 0.5, 0.02, "", "").status == v::Status::Fail);
+  CHECK(v::min_row("q", 0.96, 0.95, "", "").status == v::Status::Pass);
+  CHECK(v::min_row("q", 0.94, 0.95, "", "").status == v::Status::Fail);
+  CHECK(v::max_row("q", 1e-13, 1e-12, "", "").status == v::Status::Pass);
+  CHECK(v::max_row("q", 2e-12, 1e-12, "", "").status == v::Status::Fail);
+  CHECK(v::info_row("q", 0.07, 0.005, "", "").status == v::Status::Info);
+  CHECK(v::rel_row("q", v::kNaN, 1.0, 1.0, "", "").status == v::Status::Fail);
+  CHECK(v::min_row("q", v::kNaN, 0.0, "", "").status == v::Status::Fail);
+}
+
+TEST_CASE("case status: a case that judges nothing, or has an error, is not a pass") {
+  std::vector<v::Row> info{v::info_row("q", 1, 1, "", "")};
+  CHECK(v::case_status(info, "") == v::Status::Fail);
+  std::vector<v::Row> ok{v::info_row("q", 1, 1, "", ""), v::rel_row("q", 1, 1, 0, "", "")};
+  CHECK(v::case_status(ok, "") == v::Status::Pass);
+  CHECK(v::case_status(ok, "boom") == v::Status::Fail);
+  ok.push_back(v::abs_row("q", 2, 1, 0.5, "", ""));
+  CHECK(v::case_status(ok, "") == v::Status::Fail);
+}
+
+TEST_CASE("row formatting shows status, numbers, tolerance and source") {
+  v::Row r = v::rel_row("free-decay period", 1.998, 1.9903, 0.02, "s", "analytic.md §2.2");
+  const std::string line = v::format_row(r);
+  CHECK(line.find("PASS") != std::string::npos);
+  CHECK(line.find("1.998 s") != std::string::npos);
+  CHECK(line.find("1.9903") != std::string::npos);
+  CHECK(line.find("rel 0.02") != std::string::npos);
+  CHECK(line.find("analytic.md §2.2") != std::string::npos);
+  r.measured = v::kNaN;
+  r.status = v::judge(r);
+  CHECK(v::format_row(r).find("FAIL") != std::string::npos);
+}
+
+TEST_CASE("verify.json schema and round trip") {
+  v::VerifyReport rep;
+  rep.level = v::Level::Full;
+  rep.created = "2026-12-13T03:00:00Z";
+  rep.threads = 2;
+  v::CaseResult c;
+  c.id = "a.b";
+  c.group = "a";
+  c.title = "t";
+  c.rows = {v::rel_row("x", 1.0, 1.0, 0.1, "m", "s"), v::info_row("z", 0.07, 0.005, "", "w")};
+  for (auto& r : c.rows) r.case_id = c.id;
+  c.status = v::case_status(c.rows, "");
+  rep.cases.push_back(c);
+  v::CaseResult s;
+  s.id = "a.skip";
+  s.status = v::Status::Skipped;
+  s.error = "skipped: no data";
+  rep.cases.push_back(s);
+  const auto j = v::to_json(rep);
+  CHECK(j["schema"] == "slosh-verify/1");
+  CHECK(j["level"] == "full");
+  CHECK(j["ok"] == true);
+  CHECK(j["summary"]["cases"] == 2);
+  CHECK(j["summary"]["passed"] == 1);
+  CHECK(j["summary"]["skipped"] == 1);
+  CHECK(j["summary"]["rows_info"] == 1);
+  REQUIRE(j["rows"].size() == 2);
+  for (const char* k :
+       {"case", "quantity", "measured", "expected", "tolerance", "check", "units", "source", "status"})
+    CHECK(j["rows"][0].contains(k));
+  CHECK(j["rows"][0]["check"] == "rel");
+  CHECK(j["cases"][1]["status"] == "skipped");
+  const auto back = v::report_from_json(nlohmann::json::parse(j.dump()));
+  REQUIRE(back.cases.size() == 2);
+  CHECK(back.cases[0].rows.size() == 2);
+  CHECK(back.cases[0].rows[0].status == v::Status::Pass);
+  CHECK(back.cases[1].status == v::Status::Skipped);
+  CHECK(v::exit_code(back) == 0);
+  CHECK_THROWS_AS(v::report_from_json(nlohmann::json{{"schema", "other"}}), slosh::InputError);
+}
+
+TEST_CASE("a deliberately wrong expected value makes the harness fail (exit code 1)") {
+  const auto o = toy_options("wrong");
+  const auto rep = v::run_cases({toy_case("toy.right", 1.0, 1.0), toy_case("toy.wrong", 1.0, 1.1)}, o);
+  REQUIRE(rep.cases.size() == 2);
+  CHECK(rep.cases[0].status == v::Status::Pass);
+  CHECK(rep.cases[1].status == v::Status::Fail);
+  CHECK_FALSE(rep.ok());
+  CHECK(v::exit_code(rep) == 1);
+  CHECK(v::format_table(rep).find("toy.wrong [FAILED]") != std::string::npos);
+  // Both outputs written, and verify.json says which case failed.
+  CHECK(fs::exists(o.out_dir / "verify.html"));
+  const auto j = nlohmann::json::parse(slosh::read_text_file(o.out_dir / "verify.json"));
+  CHECK(j["ok"] == false);
+  CHECK(j["cases"][1]["status"] == "failed");
+  fs::remove_all(o.out_dir);
+}
+
+TEST_CASE("a throwing case fails with its message; a case with missing shared data is skipped, not passed") {
+  auto o = toy_options("throw");
+  v::Case bad = toy_case("toy.throws", 1, 1);
+  bad.run = [](const v::CaseEnv&) -> v::CaseOutput { throw std::runtime_error("numerics exploded"); };
+  v::Case needs = toy_case("toy.needs-data", 1, 1);
+  needs.shared_files = {"records/none.AT2"};
+  const auto rep = v::run_cases({bad, needs}, o);
+  CHECK(rep.cases[0].status == v::Status::Fail);
+  CHECK(rep.cases[0].error.find("numerics exploded") != std::string::npos);
+  CHECK(rep.cases[1].status == v::Status::Skipped);
+  CHECK(rep.cases[1].error.find("none.AT2") != std::string::npos);
+  CHECK(v::exit_code(rep) == 1);
+  const auto rep2 = v::run_cases({needs}, o);
+  CHECK(rep2.ok());
+  CHECK(rep2.count(v::Status::Skipped) == 1);
+  CHECK(rep2.count(v::Status::Pass) == 0);
+  fs::remove_all(o.out_dir);
+}
+
+TEST_CASE("--only: globs, substrings, comma lists") {
+  CHECK(v::matches_only("sph.box2d.decay", ""));
+  CHECK(v::matches_only("sph.box2d.decay", "box2d"));
+  CHECK(v::matches_only("sph.box2d.decay", "sph.*.decay"));
+  CHECK_FALSE(v::matches_only("sph.box3d.hydrostatic", "sph.*.decay"));
+  CHECK(v::matches_only("spectra.F1-peer", "analytic.*,spectra.F?-*"));
+  CHECK_FALSE(v::matches_only("kobe.box2d", "analytic.*,spectra.*"));
+  std::size_t n = 0;
+  for (const auto& c : v::catalogue(v::Level::Quick, "/nonexistent"))
+    if (v::matches_only(c.id, "analytic.*")) {
+      ++n;
+      CHECK(c.group == "analytic");
+    }
+  CHECK(n == 3);
+  auto o = toy_options("only");
+  o.only = "no-such-case";
+  CHECK_THROWS_AS(v::run_verify(o), slosh::InputError);
+}
+
+TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is finer") {
+  const auto q = v::catalogue(v::Level::Quick, "/nonexistent"),
+             f = v::catalogue(v::Level::Full, "/nonexistent");
+  CHECK(q.size() >= 15);
+  CHECK(f.size() > q.size());
+  for (const char* id : {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.decay",
+                         "sph.box2d.threads", "sph.box2d.resume", "kobe.box2d"}) {
+    bool found = false;
+    for (const auto& c : q) found = found || c.id == id;
+    CHECK_MESSAGE(found, id);
+  }
+}
+
+TEST_CASE("free-decay analysis recovers the period and damping of a damped cosine") {
+  const double T = 2.0, zeta = 0.04, w = 2 * slosh::kPi / T / std::sqrt(1 - zeta * zeta);
+  std::vector<double> t, y;
+  for (int i = 0; i <= 1000; ++i) {
+    t.push_back(0.01 * i);
+    y.push_back(0.03 * std::exp(-zeta * w * t.back()) * std::cos(2 * slosh::kPi / T * t.back()) +
+                1e-4 * std::sin(37.0 * t.back()));  // small noise near zero must not add crossings
+  }
+  const auto f = v::fit_free_decay(t, y);
+  CHECK(f.crossings.size() == 10);
+  CHECK(f.period == doctest::Approx(T).epsilon(1e-3));
+  CHECK(f.damping == doctest::Approx(zeta).epsilon(0.02));
+  CHECK(v::fit_power_law({0.1, 0.05, 0.025}, {0.04, 0.01, 0.0025}).order == doctest::Approx(2.0));
+  CHECK(v::pearson({1, 2, 3, 4}, {2, 4, 6, 8}) == doctest::Approx(1.0));
+  CHECK(v::glob_match("a*c?e", "abbbcde"));
+  CHECK_FALSE(v::glob_match("a*c?e", "abbbce"));
+}
