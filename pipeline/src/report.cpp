@@ -14,49 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += ch;
-    }
-  }
-  return o;
-}
-
-std::string base64(const std::string& in) {
-  static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
-    out += {tbl[(v >> 18) & 63], tbl[(v >> 12) & 63], tbl[(v >> 6) & 63], tbl[v & 63]};
-  }
-  if (i + 1 == in.size()) {
-    const unsigned v = static_cast<unsigned char>(in[i]) << 16;
-    out += {tbl[(v >> 18) & 63], tbl[(v >> 12) & 63], '=', '='};
-  } else if (i + 2 == in.size()) {
-    const unsigned v =
-        (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
-    out += {tbl[(v >> 18) & 63], tbl[(v >> 12) & 63], tbl[(v >> 6) & 63], '='};
-  }
-  return out;
-}
-
 /// The small Markdown subset our tables use: '# ' headings, '|' rows (second row = rule), '- ' items, text.
 std::string md_to_html(const std::string& md) {
   std::ostringstream o;
@@ -72,7 +29,10 @@ std::string md_to_html(const std::string& md) {
       for (const auto& cell : cells) {
         const bool bad =
             cell.find("FAILED") != std::string::npos || cell.find("FALLBACK") != std::string::npos;
-        o << (header ? "<th>" : bad ? "<td class=bad>" : "<td>") << esc(cell) << (header ? "</th>" : "</td>");
+        o << (header ? "<th>"
+              : bad  ? "<td class=bad>"
+                     : "<td>")
+          << html_escape(cell) << (header ? "</th>" : "</td>");
       }
       o << "</tr>\n";
       header = false;
@@ -80,11 +40,11 @@ std::string md_to_html(const std::string& md) {
     }
     if (in_table) o << "</table>\n", in_table = false;
     if (line.rfind("# ", 0) == 0)
-      o << "<h3>" << esc(line.substr(2)) << "</h3>\n";
+      o << "<h3>" << html_escape(line.substr(2)) << "</h3>\n";
     else if (line.rfind("- ", 0) == 0)
-      o << "<p class=bad>" << esc(line.substr(2)) << "</p>\n";
+      o << "<p class=bad>" << html_escape(line.substr(2)) << "</p>\n";
     else if (!line.empty())
-      o << "<p>" << esc(line) << "</p>\n";
+      o << "<p>" << html_escape(line) << "</p>\n";
   }
   if (in_table) o << "</table>\n";
   return o.str();
@@ -97,39 +57,39 @@ void motions_section(std::ostream& o, const Context& c, const Study& st) {
   for (const auto& m : st.motions) {
     const std::string id = "motion/" + m.name;
     if (!succeeded(c.dep_status(id))) {
-      o << "<tr><td>" << esc(m.label) << "</td><td class=bad colspan=7>FAILED: " << esc(c.dep_error(id))
-        << "</td></tr>\n";
+      o << "<tr><td>" << html_escape(m.label)
+        << "</td><td class=bad colspan=7>FAILED: " << html_escape(c.dep_error(id)) << "</td></tr>\n";
       continue;
     }
     const auto& u = c.upstream(id);
-    std::string src = esc(u.value("describe", ""));
+    std::string src = html_escape(u.value("describe", ""));
     if (u.value("fallback", false))
-      src = "<b class=bad>SYNTHETIC FALLBACK</b> (record file " + esc(m.file) + " not found): " + src;
+      src = "<b class=bad>SYNTHETIC FALLBACK</b> (record file " + html_escape(m.file) + " not found): " + src;
     else if (u.value("synthetic", false))
       src = "<b>synthetic</b>: " + src;
     o << fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:.3f}</td><td>{:.4f}</td><td>{:.3f}</td><td>{}</td><td>{:.2f} - "
         "{:.2f}</td><td>{}</td></tr>\n",
-        esc(m.label), src, u.value("original_pga_m_s2", 0.0) / kGravity, u.value("scale_factor", 0.0),
+        html_escape(m.label), src, u.value("original_pga_m_s2", 0.0) / kGravity, u.value("scale_factor", 0.0),
         u.value("pga_m_s2", 0.0) / kGravity, u.value("dt", 0.0), u.value("arias_t5", 0.0),
-        u.value("arias_t95", 0.0), esc(m.note));
+        u.value("arias_t95", 0.0), html_escape(m.note));
   }
   o << "</table>\n";
 }
 
 void preset_section(std::ostream& o, const Context& c, const Study& st, const std::vector<std::string>& fd) {
-  o << "<h2 id=preset>Preset and resolution</h2>\n<p>Preset <b>" << esc(st.preset) << "</b>.";
+  o << "<h2 id=preset>Preset and resolution</h2>\n<p>Preset <b>" << html_escape(st.preset) << "</b>.";
   for (const auto& p : builtin_presets())
-    if (p.name == st.preset) o << " " << esc(p.summary) << ".";
-  o << "</p>\n<p>" << esc(resolution_notes(st)) << "</p>\n";
+    if (p.name == st.preset) o << " " << html_escape(p.summary) << ".";
+  o << "</p>\n<p>" << html_escape(resolution_notes(st)) << "</p>\n";
   if (fd.empty())
     o << "<p>Numerical damping: not measured in this run (periods.damping_check = false and "
          "periods.sph_free_decay "
          "= false); set periods.damping_check = true for a free-decay run with these settings.</p>\n";
   for (const auto& id : fd) {
     if (!succeeded(c.dep_status(id))) {
-      o << "<p class=bad>Free-decay damping check " << esc(id) << " " << to_string(c.dep_status(id)) << ": "
-        << esc(c.dep_error(id)) << "</p>\n";
+      o << "<p class=bad>Free-decay damping check " << html_escape(id) << " " << to_string(c.dep_status(id))
+        << ": " << html_escape(c.dep_error(id)) << "</p>\n";
       continue;
     }
     const auto& u = c.upstream(id);
@@ -137,17 +97,18 @@ void preset_section(std::ostream& o, const Context& c, const Study& st, const st
         "<p><b>Measured numerical damping</b> ({}): free decay of a {} m first-mode tilt over {} s with "
         "these settings: period {} s, damping ratio {} of critical by logarithmic decrement of successive "
         "+x-wall maxima (water: 0.005; the analytic model uses {}).</p>\n",
-        esc(id), u.value("amplitude_m", 0.0), u.value("duration_s", 0.0),
+        html_escape(id), u.value("amplitude_m", 0.0), u.value("duration_s", 0.0),
         u.contains("period_s") ? num(u["period_s"].get<double>(), 4) : "—",
         u.contains("damping_ratio") ? num(u["damping_ratio"].get<double>(), 4) : "—", st.analytic.damping);
   }
   o << "<p>Settings changed from the study file, in order:</p><ul>\n";
-  for (const auto& a : st.applied) o << "<li><code>" << esc(a) << "</code></li>\n";
+  for (const auto& a : st.applied) o << "<li><code>" << html_escape(a) << "</code></li>\n";
   o << "</ul>\n<p>Built-in presets:</p><ul>\n";
   for (const auto& p : builtin_presets()) {
-    o << "<li><b>" << esc(p.name) << "</b>: " << esc(p.summary) << " (";
+    o << "<li><b>" << html_escape(p.name) << "</b>: " << html_escape(p.summary) << " (";
     for (std::size_t i = 0; i < p.settings.size(); ++i)
-      o << (i ? ", " : "") << "<code>" << esc(p.settings[i].first + "=" + p.settings[i].second) << "</code>";
+      o << (i ? ", " : "") << "<code>" << html_escape(p.settings[i].first + "=" + p.settings[i].second)
+        << "</code>";
     o << ")</li>\n";
   }
   o << "</ul>\n";
@@ -167,14 +128,14 @@ void verify_section(std::ostream& o, const fs::path& file) {
   try {
     v = json::parse(read_text_file(file));
   } catch (const std::exception& e) {
-    o << "<p class=bad>" << esc(file.string()) << ": " << esc(e.what()) << "</p>\n";
+    o << "<p class=bad>" << html_escape(file.string()) << ": " << html_escape(e.what()) << "</p>\n";
     return;
   }
-  o << "<p>From " << esc(file.string()) << ".</p>\n";
+  o << "<p>From " << html_escape(file.string()) << ".</p>\n";
   const json* rows =
       v.is_array() ? &v : (v.contains("cases") && v["cases"].is_array() ? &v["cases"] : nullptr);
   if (!rows || rows->empty() || !(*rows)[0].is_object()) {
-    o << "<pre>" << esc(v.dump(1)) << "</pre>\n";
+    o << "<pre>" << html_escape(v.dump(1)) << "</pre>\n";
     return;
   }
   std::vector<std::string> keys;
@@ -183,13 +144,14 @@ void verify_section(std::ostream& o, const fs::path& file) {
       if (std::find(keys.begin(), keys.end(), it.key()) == keys.end() && !it.value().is_structured())
         keys.push_back(it.key());
   o << "<table><tr>";
-  for (const auto& k : keys) o << "<th>" << esc(k) << "</th>";
+  for (const auto& k : keys) o << "<th>" << html_escape(k) << "</th>";
   o << "</tr>\n";
   for (const auto& r : *rows) {
     const bool failed = r.contains("pass") && r["pass"].is_boolean() && !r["pass"].get<bool>();
     o << (failed ? "<tr class=bad>" : "<tr>");
     for (const auto& k : keys)
-      o << "<td>" << (r.contains(k) ? esc(r[k].is_string() ? r[k].get<std::string>() : r[k].dump()) : "")
+      o << "<td>"
+        << (r.contains(k) ? html_escape(r[k].is_string() ? r[k].get<std::string>() : r[k].dump()) : "")
         << "</td>";
     o << "</tr>\n";
   }
@@ -244,20 +206,20 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
              if (d.rfind("freedecay/", 0) == 0) fd.push_back(d);
            std::ostringstream o;
            o << "<!doctype html><html><head><meta charset=utf-8><title>"
-             << esc(st.title.empty() ? st.name : st.title)
+             << html_escape(st.title.empty() ? st.name : st.title)
              << "</title><style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
                 "table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
                 "font-size:90%}.bad{color:#b00000}img{max-width:100%}pre{background:#f4f4f4;padding:.5em;"
                 "overflow:auto;font-size:80%}</style></head><body>\n";
-           o << "<h1>" << esc(st.title.empty() ? st.name : st.title) << "</h1>\n<p>" << esc(st.description)
-             << "</p>\n<p>Generated " << utc_now() << " by slosh " << SLOSH_VERSION << ", preset <b>"
-             << esc(st.preset) << "</b>.</p>\n";
+           o << "<h1>" << html_escape(st.title.empty() ? st.name : st.title) << "</h1>\n<p>"
+             << html_escape(st.description) << "</p>\n<p>Generated " << utc_now() << " by slosh "
+             << SLOSH_VERSION << ", preset <b>" << html_escape(st.preset) << "</b>.</p>\n";
            std::vector<std::string> bad;
            for (const auto& d : deps)
              if (!succeeded(c.dep_status(d)))
                bad.push_back(d + ": " + to_string(c.dep_status(d)) + " " + c.dep_error(d));
            o << "<p>" << deps.size() - bad.size() << " of " << deps.size() << " tasks succeeded.</p>\n";
-           for (const auto& b : bad) o << "<p class=bad>" << esc(b) << "</p>\n";
+           for (const auto& b : bad) o << "<p class=bad>" << html_escape(b) << "</p>\n";
            o << "<h2 id=tables>Tables</h2>\n";
            for (const char* t : {"table1", "table2", "table3"}) {
              const fs::path p = c.out_dir() / "tables" / (std::string(t) + ".md");
@@ -265,7 +227,7 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
              if (succeeded(c.dep_status(t)) && fs::exists(p, e2))
                o << md_to_html(read_text_file(p));
              else
-               o << "<p class=bad>" << t << " missing: " << esc(c.dep_error(t)) << "</p>\n";
+               o << "<p class=bad>" << t << " missing: " << html_escape(c.dep_error(t)) << "</p>\n";
            }
            motions_section(o, c, st);
            preset_section(o, c, st, fd);
@@ -273,14 +235,15 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
            for (const auto& d : deps) {
              if (d.rfind("plot/", 0) != 0) continue;
              if (!succeeded(c.dep_status(d))) {
-               o << "<p class=bad>" << esc(d) << ": " << esc(c.dep_error(d)) << "</p>\n";
+               o << "<p class=bad>" << html_escape(d) << ": " << html_escape(c.dep_error(d)) << "</p>\n";
                continue;
              }
              const auto& u = c.upstream(d);
              const std::string rel = u["files"][0].get<std::string>();
-             o << "<figure><img alt=\"" << esc(rel) << "\" src=\"data:image/png;base64,"
+             o << "<figure><img alt=\"" << html_escape(rel) << "\" src=\"data:image/png;base64,"
                << base64(read_text_file(c.out_dir() / rel)) << "\"><figcaption>"
-               << esc(u.value("caption", rel)) << " - " << esc(rel) << "</figcaption></figure>\n";
+               << html_escape(u.value("caption", rel)) << " - " << html_escape(rel)
+               << "</figcaption></figure>\n";
            }
            o << "<p>Fig. 10 (3D views): VTK particle files for ParaView in OUT/cases/CASE/vtk/ when "
                 "solver.vtk_dt > 0 "
@@ -288,10 +251,10 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
              << "</p>\n";
            verify_section(o, verify.empty() ? c.out_dir() / "verify.json" : verify);
            o << kHow;
-           o << "<h2 id=inputs>Inputs</h2>\n<p>Study file: " << esc(st.file.string()) << "</p>\n";
-           if (!st.file.empty()) o << "<pre>" << esc(read_text_file(st.file)) << "</pre>\n";
+           o << "<h2 id=inputs>Inputs</h2>\n<p>Study file: " << html_escape(st.file.string()) << "</p>\n";
+           if (!st.file.empty()) o << "<pre>" << html_escape(read_text_file(st.file)) << "</pre>\n";
            o << "<p>Every setting (after preset and overrides):</p><pre>";
-           for (const auto& [k, v] : list_settings(st)) o << esc(k + " = " + v) << "\n";
+           for (const auto& [k, v] : list_settings(st)) o << html_escape(k + " = " + v) << "\n";
            o << "</pre>\n</body></html>\n";
            c.write_text("report.html", o.str());
            return json{{"files", {"report.html"}}, {"failed_tasks", bad.size()}};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "report_util.hpp"
 #include "slosh/pipeline/dag.hpp"
 #include "slosh/pipeline/study.hpp"
 
@@ -54,7 +55,6 @@ struct Csv {
 Csv read_csv(const std::filesystem::path& path);
 
 /// Pearson correlation coefficient of two equally long series (NaN if either is constant).
-double pearson(const std::vector<double>& a, const std::vector<double>& b);
 /// y sampled at the times `t` by linear interpolation of (tx, y) (clamped at the ends).
 std::vector<double> interp(const std::vector<double>& tx, const std::vector<double>& y,
                            const std::vector<double>& t);

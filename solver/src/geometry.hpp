@@ -34,23 +34,26 @@ double bessel_j1_prime_zero();
 double initial_eta(const TankModel& m, double amplitude, double x, double y);
 
 /// Calls fluid(pos) for each liquid particle and boundary(pos, type) for each boundary particle, in a fixed
-/// order. pos is {x, z} in 2D and {x, y, z} in 3D. The initial tilt stretches each liquid column.
+/// order. pos is {x, z} in 2D and {x, y, z} in 3D. With an initial tilt the liquid keeps the unstretched
+/// lattice points below the tilted surface z < D + eta(x, y): stretching the columns instead would give every
+/// column the same mass, i.e. a hydrostatically level liquid whose tilt is only a density error.
 template <int D, class Fluid, class Boundary>
 void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& fluid, Boundary&& boundary) {
   const double dx = m.dx;
   const int nl = c.boundary_layers;
-  auto stretch = [&](double x, double y, double z) {
-    const double eta = initial_eta(m, c.initial_tilt, x, y);
-    return z * (m.depth + eta) / m.depth;
-  };
   auto zc = [&](int k) { return (k + 0.5) * dx; };
+  // A lattice point belongs to the liquid when its centre lies below the (tilted) surface; without a tilt
+  // this is k < nz_fluid exactly (the centre is half a spacing from the surface).
+  auto wet = [&](double x, double y, int k) {
+    return k >= 0 && zc(k) < m.depth + initial_eta(m, c.initial_tilt, x, y);
+  };
   if constexpr (D == 2) {
     for (int k = -nl; k < m.nz_tank + nl; ++k)
       for (int i = -nl; i < m.nx + nl; ++i) {
         const double x = (i + 0.5) * dx - m.half_x;
         const bool inside_x = i >= 0 && i < m.nx;
         if (inside_x && k >= 0 && k < m.nz_tank) {
-          if (k < m.nz_fluid) fluid(std::array<double, 2>{x, stretch(x, 0.0, zc(k))});
+          if (wet(x, 0.0, k)) fluid(std::array<double, 2>{x, zc(k)});
           continue;
         }
         const std::uint8_t type = k < 0 ? kBottom : (k >= m.nz_tank ? kRoof : kWall);
@@ -63,7 +66,7 @@ void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& flui
           const double x = (i + 0.5) * dx - m.half_x, y = (j + 0.5) * dx - m.half_y;
           const bool inside = i >= 0 && i < m.nx && j >= 0 && j < m.ny;
           if (inside && k >= 0 && k < m.nz_tank) {
-            if (k < m.nz_fluid) fluid(std::array<double, 3>{x, y, stretch(x, y, zc(k))});
+            if (wet(x, y, k)) fluid(std::array<double, 3>{x, y, zc(k)});
             continue;
           }
           const std::uint8_t type = k < 0 ? kBottom : (k >= m.nz_tank ? kRoof : kWall);
@@ -82,8 +85,8 @@ void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& flui
           const double x = (i + 0.5) * dx, y = (j + 0.5) * dx, r = std::hypot(x, y);
           if (disc && r <= r_disc)
             boundary(std::array<double, 3>{x, y, zc(k)}, k < 0 ? kBottom : kRoof);
-          else if (!disc && k < m.nz_fluid && r <= r_liquid)
-            fluid(std::array<double, 3>{x, y, stretch(x, y, zc(k))});
+          else if (!disc && r <= r_liquid && wet(x, y, k))
+            fluid(std::array<double, 3>{x, y, zc(k)});
         }
       if (disc) continue;
       for (int layer = 0; layer < nl; ++layer) {

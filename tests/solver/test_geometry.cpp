@@ -65,9 +65,10 @@ TEST_CASE("geometry: hydrostatic initial density and the first-mode tilt") {
   c.tank = slosh::Tank::parse("box:L=1,B=0.2,H=0.8");
   c.fill = 0.4;
   c.dx = 0.05;
-  c.initial_tilt = 0.02;
+  c.initial_tilt = 0.06;  // above dx: the lattice points below eta = A sin(pi x / L) change by 1-2 layers
   detail::Sim<3> s(c);
-  // The highest particle of the +x column is raised, of the -x column lowered (eta = A sin(pi x / L)).
+  // The liquid keeps the lattice points below the tilted surface: at x = 0.475 m eta = +0.0598 m (top centre
+  // 0.425 m), at x = -0.475 m eta = -0.0598 m (top centre 0.325 m).
   double top_pos = -1, top_neg = -1;
   for (std::size_t i = 0; i < s.f.n; ++i) {
     if (s.f.x[0][i] > 0.45) top_pos = std::max(top_pos, s.f.x[2][i]);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../report_util.hpp"
 #include "slosh/pipeline/verify.hpp"
 #include "slosh/solver/simulation.hpp"
 
@@ -23,7 +24,7 @@ bool glob_match(const std::string& pattern, const std::string& text);
 nlohmann::json sim_config_json(const solver::SimulationConfig& c);
 
 /// Pearson correlation coefficient of two equally long series (NaN if either is constant).
-double pearson(const std::vector<double>& a, const std::vector<double>& b);
+using detail::pearson;  // pipeline/src/report_util.hpp
 
 double max_abs(const std::vector<double>& v);
 

@@ -5,11 +5,15 @@
 
 #include <fmt/format.h>
 
+#include "../report_util.hpp"
 #include "slosh/common/error.hpp"
 #include "slosh/common/io.hpp"
 #include "slosh/pipeline/verify.hpp"
 
 namespace slosh::pipeline::verify {
+
+using detail::base64;
+using detail::html_escape;
 
 namespace {
 
@@ -139,50 +143,6 @@ VerifyReport report_from_json(const json& j) {
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '&':
-        o += "&amp;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
-
-std::string base64(const std::string& in) {
-  static constexpr char k[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((in.size() + 2) / 3 * 4);
-  std::size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(in[i]) << 16) |
-                       (static_cast<unsigned char>(in[i + 1]) << 8) | static_cast<unsigned char>(in[i + 2]);
-    out += {k[(v >> 18) & 63], k[(v >> 12) & 63], k[(v >> 6) & 63], k[v & 63]};
-  }
-  if (i + 1 == in.size()) {
-    const unsigned v = static_cast<unsigned char>(in[i]) << 16;
-    out += {k[(v >> 18) & 63], k[(v >> 12) & 63], '=', '='};
-  } else if (i + 2 == in.size()) {
-    const unsigned v =
-        (static_cast<unsigned char>(in[i]) << 16) | (static_cast<unsigned char>(in[i + 1]) << 8);
-    out += {k[(v >> 18) & 63], k[(v >> 12) & 63], k[(v >> 6) & 63], '='};
-  }
-  return out;
-}
-
 std::string cell(double v) {
   if (!std::isfinite(v)) return "&ndash;";
   return fmt::format("{:.6g}", v);
@@ -195,13 +155,13 @@ std::string rows_table(const std::vector<Row>& rows, bool with_case) {
        "<th>source</th><th>status</th></tr>\n";
   for (const auto& r : rows) {
     o += fmt::format("<tr class=\"{}\">", to_string(r.status));
-    if (with_case) o += fmt::format("<td><a href=\"#{0}\">{0}</a></td>", esc(r.case_id));
+    if (with_case) o += fmt::format("<td><a href=\"#{0}\">{0}</a></td>", html_escape(r.case_id));
     o += fmt::format(
         "<td>{}{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-        esc(r.quantity), r.note.empty() ? "" : "<br><small>" + esc(r.note) + "</small>", cell(r.measured),
-        cell(r.expected), to_string(r.check),
-        r.check == Check::Rel || r.check == Check::Abs ? cell(r.tolerance) : "", esc(r.units), esc(r.source),
-        to_string(r.status));
+        html_escape(r.quantity), r.note.empty() ? "" : "<br><small>" + html_escape(r.note) + "</small>",
+        cell(r.measured), cell(r.expected), to_string(r.check),
+        r.check == Check::Rel || r.check == Check::Abs ? cell(r.tolerance) : "", html_escape(r.units),
+        html_escape(r.source), to_string(r.status));
   }
   return o + "</table>\n";
 }
@@ -218,29 +178,30 @@ std::string to_html(const VerifyReport& rep, const std::filesystem::path& out_di
        "tr.pass td:last-child{background:#cfc}tr.fail td:last-child{background:#f99}tr.skipped td:last-child{"
        "background:#ddd}tr.info td:last-child{background:#eef}img{max-width:100%}h2{margin-top:2em}"
        ".passed{color:#070}.failed{color:#b00}.skipped{color:#666}</style></head><body>\n";
-  o << "<h1>slosh verify: level " << to_string(rep.level) << "</h1>\n<p>" << esc(summary_line(rep))
-    << "<br>created " << esc(rep.created) << ", slosh " << SLOSH_VERSION << ", threads " << rep.threads
-    << ", shared data " << esc(rep.shared_dir.string())
+  o << "<h1>slosh verify: level " << to_string(rep.level) << "</h1>\n<p>" << html_escape(summary_line(rep))
+    << "<br>created " << html_escape(rep.created) << ", slosh " << SLOSH_VERSION << ", threads "
+    << rep.threads << ", shared data " << html_escape(rep.shared_dir.string())
     << (rep.shared_present ? "" : " (absent: its cases are skipped)")
-    << (rep.only.empty() ? "" : ", only " + esc(rep.only)) << "</p>\n";
+    << (rep.only.empty() ? "" : ", only " + html_escape(rep.only)) << "</p>\n";
   o << "<h2>Cases</h2><table><tr><th>case</th><th>title</th><th>status</th><th>seconds</th><th>error</th></"
        "tr>\n";
   for (const auto& c : rep.cases)
     o << fmt::format(
         "<tr><td><a href=\"#{0}\">{0}</a></td><td>{1}</td><td class=\"{2}\">{2}</td><td>{3:.1f}</td>"
         "<td>{4}</td></tr>\n",
-        esc(c.id), esc(c.title), case_status_text(c.status), c.seconds, esc(c.error));
+        html_escape(c.id), html_escape(c.title), case_status_text(c.status), c.seconds, html_escape(c.error));
   o << "</table>\n";
   for (const auto& c : rep.cases) {
-    o << fmt::format("<h2 id=\"{0}\">{0}: {1} <span class=\"{2}\">({2})</span></h2>\n", esc(c.id),
-                     esc(c.title), case_status_text(c.status));
-    if (!c.error.empty()) o << "<p><b>" << esc(c.error) << "</b></p>\n";
+    o << fmt::format("<h2 id=\"{0}\">{0}: {1} <span class=\"{2}\">({2})</span></h2>\n", html_escape(c.id),
+                     html_escape(c.title), case_status_text(c.status));
+    if (!c.error.empty()) o << "<p><b>" << html_escape(c.error) << "</b></p>\n";
     if (!c.rows.empty()) o << rows_table(c.rows, false);
-    for (const auto& n : c.notes) o << "<p>" << esc(n) << "</p>\n";
+    for (const auto& n : c.notes) o << "<p>" << html_escape(n) << "</p>\n";
     if (!c.settings.empty())
-      o << "<details><summary>settings</summary><pre>" << esc(c.settings.dump(1)) << "</pre></details>\n";
+      o << "<details><summary>settings</summary><pre>" << html_escape(c.settings.dump(1))
+        << "</pre></details>\n";
     if (!c.plot.empty() && std::filesystem::exists(out_dir / c.plot)) {
-      o << "<p><img alt=\"" << esc(c.id) << "\" src=\"data:image/png;base64,"
+      o << "<p><img alt=\"" << html_escape(c.id) << "\" src=\"data:image/png;base64,"
         << base64(read_text_file(out_dir / c.plot)) << "\"></p>\n";
     } else if (c.status != Status::Skipped) {
       o << "<p><i>no plot</i></p>\n";
