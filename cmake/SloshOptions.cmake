@@ -12,9 +12,12 @@ endif()
 add_library(slosh_sanitizers INTERFACE)
 add_library(slosh::sanitizers ALIAS slosh_sanitizers)
 if(SLOSH_SANITIZE)
-  target_compile_options(slosh_sanitizers INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                    -fno-sanitize-recover=undefined)
-  target_link_options(slosh_sanitizers INTERFACE -fsanitize=address,undefined)
+  # -fno-sanitize=vptr: UBSan's vptr check reports a false "downcast of address ... which does not point to
+  # an object of type 'forward_task_bypass'" inside oneTBB's own flow-graph headers (_flow_graph_impl.h,
+  # a static_cast between its task types); every other UBSan check stays on.
+  target_compile_options(slosh_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(slosh_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Code generation: portable by default (x86-64-v2, SSE4.2); SLOSH_NATIVE opts into -march=native.
