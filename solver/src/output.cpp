@@ -219,6 +219,7 @@ nlohmann::json config_json(const SimulationConfig& c) {
   j["xsph"] = c.xsph;
   j["tensile"] = c.tensile;
   j["integrator"] = c.integrator;
+  j["precision"] = c.precision;
   j["cfl"] = c.cfl;
   j["first_dt_s"] = c.first_dt;
   j["boundary_layers"] = c.boundary_layers;

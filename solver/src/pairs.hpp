@@ -6,6 +6,10 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 #include <type_traits>
 #include <utility>
 
@@ -28,6 +32,7 @@ struct Params {
   double cfl = 0.2;
   bool local_c = true;
   bool symplectic = false;
+  bool avx512 = false;  ///< the CPU has AVX-512F (the float neighbour search then uses it)
   int shepard_every = 30;
   KernelKind kernel = KernelKind::CubicSpline;
 };
@@ -40,12 +45,12 @@ template <int D, class F>
   (std::make_integer_sequence<int, D>{});
 }
 
-/// r_ab by component: c(d) for d = 0 .. D-1 (x, [y,] z).
-template <int D>
+/// r_ab by component: c(d) for d = 0 .. D-1 (x, [y,] z), in the op's arithmetic type T.
+template <int D, class T = double>
 struct Rab {
-  double d0, d1, d2;
+  T d0, d1, d2;
   template <class I>
-  [[gnu::always_inline]] constexpr double operator[](I) const {
+  [[gnu::always_inline]] constexpr T operator[](I) const {
     if constexpr (I::value == 0)
       return d0;
     else if constexpr (I::value == D - 1)
@@ -55,120 +60,273 @@ struct Rab {
   }
 };
 
-/// Visits b in [b0, b1): a cheap first pass computes r_ab for every candidate and compacts those inside the
-/// support (r < 2h) into a small buffer; the second pass hands them, kLanes at a time, to the interaction
-/// "op", which accumulates into per-lane sums `acc` (a separate object from the read-only op, so loads from
-/// the op are hoisted). Compacting first means the full pair physics runs only on real neighbours (about 1
-/// candidate in 6 with cells of side 2h) while both passes stay branch-free and vectorisable. The order of
-/// the sums depends only on the particle order, never on the thread count.
-template <int D, bool Moving, class Op, class Acc>
-[[gnu::always_inline]] inline void for_range(const std::array<const double*, D>& xb, std::size_t b0,
-                                             std::size_t b1, const Vec<D>& xa, double rc2, const Op& op,
-                                             Acc& acc) {
-  const double* __restrict x0 = xb[0];
-  const double* __restrict x1 = xb[1];
-  const double* __restrict x2 = xb[D - 1];
-  const double xa0 = xa[0], xa1 = xa[1], xa2 = xa[D - 1];
-  constexpr std::size_t kChunk = 128;
-  for (std::size_t c0 = b0; c0 < b1; c0 += kChunk) {
-    const std::size_t c1 = c0 + kChunk < b1 ? c0 + kChunk : b1;
-    std::size_t idx[kChunk];
-    double e0[kChunk], e1[kChunk], e2[kChunk], rr[kChunk];
-    std::size_t n = 0;
-    for (std::size_t b = c0; b < c1; ++b) {
-      // r_ab as three scalars; in 2D the middle component is unused.
-      const double d0 = xa0 - x0[b];
-      const double d1 = D == 3 ? xa1 - x1[b] : 0.0;
-      const double d2 = xa2 - x2[b];
-      const double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-      idx[n] = b, e0[n] = d0, e1[n] = d1, e2[n] = d2, rr[n] = r2;
-      n += r2 < rc2 ? 1 : 0;
+/// The arithmetic type of an op's pair math: Op::Real if it declares one, else double.
+template <class Op, class = void>
+struct op_real {
+  using type = double;
+};
+template <class Op>
+struct op_real<Op, std::void_t<typename Op::Real>> {
+  using type = typename Op::Real;
+};
+
+/// Indices of the neighbours of one particle inside the support, in candidate order. Filled by collect()
+/// in chunks of at most kChunk candidates; the owner flushes (applies the physics) before it could overflow.
+/// The slack after kCap takes a chunk, the AVX-512 compress's 16-wide stores and the lane padding.
+struct NeighbourList {
+  static constexpr std::size_t kChunk = 64;
+  static constexpr std::size_t kCap = 448;
+  std::uint32_t idx[kCap + kChunk + 16];
+  std::size_t n = 0;
+  bool room() const { return n + kChunk <= kCap; }
+};
+
+/// Appends the candidates b in [c0, c0 + m) (m <= kChunk) closer than sqrt(rc2) to xa. The distances are
+/// computed in one vectorised pass, then the indices are compacted (a branch-free scalar pass). P is the
+/// type of the positions (double, or the pair loop's float mirror).
+template <int D, class P>
+[[gnu::always_inline]] inline void collect(const std::array<const P*, D>& xb, std::size_t c0, std::size_t m,
+                                           const std::array<P, D>& xa, P rc2, NeighbourList& nl) {
+  const P* __restrict x0 = xb[0] + c0;
+  const P* __restrict x1 = xb[1] + c0;
+  const P* __restrict x2 = xb[D - 1] + c0;
+  const P xa0 = xa[0], xa1 = xa[1], xa2 = xa[D - 1];
+  P r2[NeighbourList::kChunk];
+  for (std::size_t j = 0; j < m; ++j) {
+    const P d0 = xa0 - x0[j], d2 = xa2 - x2[j];
+    const P d1 = D == 3 ? xa1 - x1[j] : P(0);
+    r2[j] = d0 * d0 + d1 * d1 + d2 * d2;
+  }
+  std::size_t n = nl.n;
+  std::uint32_t* __restrict out = nl.idx;
+  for (std::size_t j = 0; j < m; ++j) {
+    out[n] = static_cast<std::uint32_t>(c0 + j);
+    n += r2[j] < rc2 ? 1 : 0;
+  }
+  nl.n = n;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+/// collect() for float positions with AVX-512: distances and compaction 16 candidates at a time
+/// (vpcompressd), same result and order as the generic version. Called only where the CPU has AVX-512F.
+template <int D>
+__attribute__((target("avx512f"))) inline void collect_avx512(const std::array<const float*, D>& xb,
+                                                              std::size_t c0, std::size_t m,
+                                                              const std::array<float, D>& xa, float rc2,
+                                                              NeighbourList& nl) {
+  const __m512 a0 = _mm512_set1_ps(xa[0]), a1 = _mm512_set1_ps(xa[1]), a2 = _mm512_set1_ps(xa[D - 1]);
+  const __m512 lim = _mm512_set1_ps(rc2);
+  const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  std::size_t n = nl.n;
+  for (std::size_t k = 0; k < m; k += 16) {
+    const __mmask16 live = m - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (m - k)) - 1u);
+    const std::size_t b = c0 + k;
+    const __m512 d0 = _mm512_sub_ps(a0, _mm512_maskz_loadu_ps(live, xb[0] + b));
+    const __m512 d2 = _mm512_sub_ps(a2, _mm512_maskz_loadu_ps(live, xb[D - 1] + b));
+    __m512 r2 = _mm512_mul_ps(d0, d0);
+    if constexpr (D == 3) {
+      const __m512 d1 = _mm512_sub_ps(a1, _mm512_maskz_loadu_ps(live, xb[1] + b));
+      r2 = _mm512_add_ps(r2, _mm512_mul_ps(d1, d1));
     }
-    if (n == 0) continue;
-    for (std::size_t k = 0; k < n; k += kLanes) {
+    r2 = _mm512_add_ps(r2, _mm512_mul_ps(d2, d2));
+    const __mmask16 in = _mm512_mask_cmp_ps_mask(live, r2, lim, _CMP_LT_OQ);
+    const __m512i ids = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(b)), iota);
+    _mm512_storeu_si512(nl.idx + n, _mm512_maskz_compress_epi32(in, ids));
+    n += static_cast<std::size_t>(__builtin_popcount(in));
+  }
+  nl.n = n;
+}
+#endif
+
+/// Hands the listed neighbours to the interaction "op", kLanes at a time: r_ab is recomputed from the
+/// positions (type P) and converted to the op's type; each lane accumulates into its own sums in `acc` (a
+/// separate object from the read-only op, so loads from the op are hoisted). The list is padded to whole
+/// lane blocks with its first neighbour under a zero mask (finite values, no contribution). The order of
+/// the sums depends only on the particle order, never on the thread count.
+template <int D, bool Moving, class P, class Op, class Acc>
+[[gnu::always_inline]] inline void apply(const std::array<const P*, D>& xb, const std::array<P, D>& xa,
+                                         NeighbourList& nl, const Op& op, Acc& acc) {
+  using T = typename op_real<Op>::type;
+  const P* __restrict x0 = xb[0];
+  const P* __restrict x1 = xb[1];
+  const P* __restrict x2 = xb[D - 1];
+  const P xa0 = xa[0], xa1 = xa[1], xa2 = xa[D - 1];
+  const std::size_t n = nl.n;
+  std::uint32_t* idx = nl.idx;
+  for (std::size_t j = n; j % kLanes != 0; ++j) idx[j] = idx[0];  // pad the last lane block
+  for (std::size_t k = 0; k < n; k += kLanes) {
 #ifdef SLOSH_OMP_SIMD
 #pragma omp simd
 #endif
-      for (std::size_t j = 0; j < kLanes; ++j) {
-        // Lanes past n repeat the first neighbour with a zero mask (finite values, no contribution).
-        const bool in = k + j < n;
-        const std::size_t i = in ? k + j : 0;
-        op.template lane<Moving>(acc, j, idx[i], in, Rab<D>{e0[i], e1[i], e2[i]}, rr[i]);
-      }
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      const bool in = k + j < n;
+      const std::size_t b = idx[k + j];
+      const P d0 = xa0 - x0[b], d2 = xa2 - x2[b];
+      const P d1 = D == 3 ? xa1 - x1[b] : P(0);
+      const P r2 = d0 * d0 + d1 * d1 + d2 * d2;
+      op.template lane<Moving>(acc, j, b, in, Rab<D, T>{T(d0), T(d1), T(d2)}, T(r2));
     }
   }
 }
 
-template <int D>
-struct Source {  ///< read-only view of the particles b
-  std::array<const double*, D> x{}, v{};
-  const double *rho = nullptr, *pr = nullptr, *cs = nullptr;
+/// Visits the neighbours b inside the support from several contiguous index ranges [r[2i], r[2i+1]):
+/// collects them into one list (so the lane blocks stay full across short ranges), then applies the op.
+/// `avx512`: the CPU has AVX-512F (float positions then use collect_avx512).
+template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
+[[gnu::always_inline]] inline void for_ranges(const std::array<const P*, D>& xb,
+                                              const std::array<std::size_t, 2 * R>& r, std::size_t nranges,
+                                              const std::array<P, D>& xa, P rc2, const Op& op, Acc& acc,
+                                              bool avx512 = false) {
+  NeighbourList nl;
+  for (std::size_t i = 0; i < nranges; ++i) {
+    const std::size_t b1 = r[2 * i + 1];
+    for (std::size_t c0 = r[2 * i]; c0 < b1; c0 += NeighbourList::kChunk) {
+      if (!nl.room()) apply<D, Moving>(xb, xa, nl, op, acc), nl.n = 0;
+      const std::size_t m = b1 - c0 < NeighbourList::kChunk ? b1 - c0 : NeighbourList::kChunk;
+#if defined(__x86_64__) && defined(__GNUC__)
+      if constexpr (std::is_same_v<P, float>) {
+        if (avx512) {
+          collect_avx512<D>(xb, c0, m, xa, rc2, nl);
+          continue;
+        }
+      }
+#endif
+      collect<D>(xb, c0, m, xa, rc2, nl);
+    }
+  }
+  (void)avx512;
+  if (nl.n > 0) apply<D, Moving>(xb, xa, nl, op, acc);
+}
+
+/// Visits b in [b0, b1) (one range, double positions).
+template <int D, bool Moving, class Op, class Acc>
+[[gnu::always_inline]] inline void for_range(const std::array<const double*, D>& xb, std::size_t b0,
+                                             std::size_t b1, const Vec<D>& xa, double rc2, const Op& op,
+                                             Acc& acc) {
+  for_ranges<D, Moving, 1>(xb, std::array<std::size_t, 2>{b0, b1}, 1, xa, rc2, op, acc);
+}
+
+/// Read-only view of the particles b in T (double: the state arrays; float: the single-precision mirrors of
+/// the pair loop, positions relative to the grid's centre).
+template <int D, class T = double>
+struct Source {
+  std::array<const T*, D> x{};
+  std::array<const T*, D> v{};
+  const T *rho = nullptr, *pr = nullptr;
+  const float* cs = nullptr;  ///< sound speed (single precision in both: it only scales the viscosity)
 };
 
 template <int D>
 inline Source<D> source(const Fluid<D>& f) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = f.x[d].data(), s.v[d] = f.v[d].data();
-  s.rho = f.rho.data(), s.pr = f.pr.data(), s.cs = f.cs.data();
+  s.rho = f.rho.data(), s.pr = f.pr.data(), s.cs = f.csf.data();
   return s;
 }
 template <int D>
 inline Source<D> source(const Boundary<D>& bd) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = bd.x[d].data(), s.v[d] = nullptr;
-  s.rho = bd.rho.data(), s.pr = bd.pr.data(), s.cs = bd.cs.data();
+  s.rho = bd.rho.data(), s.pr = bd.pr.data(), s.cs = bd.csf.data();
   return s;
+}
+/// The single-precision mirrors (filled by the equation of state before every rate evaluation).
+template <int D>
+inline Source<D, float> source_f(const Fluid<D>& f) {
+  Source<D, float> s;
+  for (int d = 0; d < D; ++d) s.x[d] = f.xf[d].data(), s.v[d] = f.vf[d].data();
+  s.rho = f.rhof.data(), s.pr = f.prf.data(), s.cs = f.csf.data();
+  return s;
+}
+template <int D>
+inline Source<D, float> source_f(const Boundary<D>& bd) {
+  Source<D, float> s;
+  for (int d = 0; d < D; ++d) s.x[d] = bd.xf[d].data(), s.v[d] = nullptr;
+  s.rho = bd.rhof.data(), s.pr = bd.prf.data(), s.cs = bd.csf.data();
+  return s;
+}
+template <int D, class T>
+inline Source<D, T> source_t(const Fluid<D>& f) {
+  if constexpr (std::is_same_v<T, float>)
+    return source_f(f);
+  else
+    return source(f);
+}
+template <int D, class T>
+inline Source<D, T> source_t(const Boundary<D>& bd) {
+  if constexpr (std::is_same_v<T, float>)
+    return source_f(bd);
+  else
+    return source(bd);
 }
 
 /// Tensile term R of Monaghan (2000) from pr = P/rho^2 (solver.md: 0.01 P/rho^2 if P > 0, else 0.2
 /// |P|/rho^2).
 inline double tensile_r(double pr) { return pr > 0.0 ? 0.01 * pr : -0.2 * pr; }
 
+/// The run constants the rate op needs, in its arithmetic type.
+template <class T>
+struct PairConsts {
+  T mass, h, eta2, alpha, nu4, tensile, inv_wdp;
+  explicit PairConsts(const Params& p)
+      : mass(T(p.mass)),
+        h(T(p.h)),
+        eta2(T(p.eta2)),
+        alpha(T(p.alpha)),
+        nu4(T(p.nu4)),
+        tensile(T(p.tensile)),
+        inv_wdp(T(p.inv_wdp)) {}
+};
+
 /// Rates of particle a (liquid, or boundary with va = 0): continuity, momentum, XSPH, thermal energy and the
-/// viscous time-step term, from neighbours b (liquid if Moving, else boundary at rest).
-template <int D, KernelKind K>
+/// viscous time-step term, from neighbours b (liquid if Moving, else boundary at rest). T is the pair
+/// arithmetic (float by default: r_ab is formed in double, then rounded; checked against double on probes).
+template <int D, KernelKind K, class T = double>
 struct RateOp {
-  Params p;
+  using Real = T;
+  PairConsts<T> p;
   Kernel<D> ker;
-  Source<D> src;
-  Vec<D> va{};
-  double rhoa = 0.0, pra = 0.0, csa = 0.0, ra = 0.0;
-  double diffuse = 0.0;  ///< delta h c0 for liquid-liquid pairs, 0 otherwise
+  Source<D, T> src;
+  std::array<T, D> va{};
+  T rhoa = 0, pra = 0, csa = 0, ra = 0;
+  T diffuse = 0;  ///< delta h c0 for liquid-liquid pairs, 0 otherwise
   struct Acc {
-    double acc[D][kLanes] = {}, xs[D][kLanes] = {}, cont[kLanes] = {}, de[kLanes] = {}, mu[kLanes] = {};
+    T acc[D][kLanes] = {}, xs[D][kLanes] = {}, cont[kLanes] = {}, de[kLanes] = {}, mu[kLanes] = {};
   };
 
   template <bool Moving>
-  [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D> dr,
-                                          double r2) const {
-    const double r = std::sqrt(r2);
-    const double F = ker.template f_in<K>(r);
-    const double W = ker.template w_in<K>(r);
-    double dv[D];
-    double vr = 0.0;
+  [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D, T> dr,
+                                          T r2) const {
+    const T r = std::sqrt(r2);
+    const T F = ker.template f_in<K>(r);
+    const T W = ker.template w_in<K>(r);
+    T dv[D];
+    T vr = 0;
     for_dims<D>([&](auto d) {
       dv[d] = Moving ? va[d] - src.v[d][b] : va[d];
       vr += dv[d] * dr[d];
     });
-    const double rb = src.rho[b], prb = src.pr[b];
-    const double rbar = 0.5 * (rhoa + rb);
-    const double m = in ? p.mass : 0.0;
-    const double muab = p.h * vr / (r2 + p.eta2);
-    const double pi_raw = -p.alpha * 0.5 * (csa + src.cs[b]) * muab / rbar;
-    const double pi = vr < 0.0 ? pi_raw : 0.0;
-    const double fw = W * p.inv_wdp, f2 = fw * fw;
-    const double tens = p.tensile * f2 * f2 * (ra + tensile_r(prb));
-    const double pp = pra + prb;
-    const double mF = m * F;
-    const double coef = mF * (pp + pi + tens);
-    const double lam = p.nu4 * mF * r2 / ((rhoa + rb) * (r2 + p.eta2));
+    const T rb = src.rho[b], prb = src.pr[b];
+    const T inv_rsum = T(1) / (rhoa + rb);  // 1 / (2 rho_bar)
+    const T inv_r2e = T(1) / (r2 + p.eta2);
+    const T m = in ? p.mass : T(0);
+    const T muab = p.h * vr * inv_r2e;
+    const T pi_raw = -p.alpha * (csa + T(src.cs[b])) * muab * inv_rsum;  // -alpha c_bar mu / rho_bar
+    const T pi = vr < T(0) ? pi_raw : T(0);
+    const T fw = W * p.inv_wdp, f2 = fw * fw;
+    const T tens = p.tensile * f2 * f2 * (ra + (prb > T(0) ? T(0.01) * prb : T(-0.2) * prb));
+    const T pp = pra + prb;
+    const T mF = m * F;
+    const T coef = mF * (pp + pi + tens);
+    const T lam = p.nu4 * mF * r2 * inv_rsum * inv_r2e;
+    const T xw = T(2) * m * W * inv_rsum;  // m W / rho_bar
     for_dims<D>([&](auto d) {
       s.acc[d][j] += -coef * dr[d] + lam * dv[d];
-      s.xs[d][j] -= m * dv[d] * W / rbar;
+      s.xs[d][j] -= xw * dv[d];
     });
-    s.cont[j] += mF * vr + (Moving ? diffuse * 2.0 * (rhoa - rb) * mF / rb : 0.0);
-    s.de[j] += 0.5 * mF * (pp + pi) * vr;
-    const double amu = in ? std::abs(muab) : 0.0;
+    s.cont[j] += mF * vr + (Moving ? diffuse * T(2) * (rhoa - rb) * mF / rb : T(0));
+    s.de[j] += T(0.5) * mF * (pp + pi) * vr;
+    const T amu = in ? std::abs(muab) : T(0);
     s.mu[j] = s.mu[j] > amu ? s.mu[j] : amu;
   }
 };
@@ -232,7 +390,8 @@ struct ForceOp {
     for_dims<D>([&](auto d) { vr -= src.v[d][b] * dr[d]; });
     const double rb = src.rho[b], prb = src.pr[b];
     const double muab = p.h * vr / (r2 + p.eta2);
-    const double pi = vr < 0.0 ? -p.alpha * 0.5 * (csa + src.cs[b]) * muab / (0.5 * (rhoa + rb)) : 0.0;
+    const double pi =
+        vr < 0.0 ? -p.alpha * 0.5 * (csa + double(src.cs[b])) * muab / (0.5 * (rhoa + rb)) : 0.0;
     const double fw = W * p.inv_wdp, f2 = fw * fw;
     const double tens = p.tensile * f2 * f2 * (ra + tensile_r(prb));
     const double m2F = in ? p.mass * p.mass * F : 0.0;
@@ -256,9 +415,10 @@ struct CountOp {
 };
 
 /// Sum of lane values in lane order.
-inline double lane_sum(const double* v) {
+template <class T>
+inline double lane_sum(const T* v) {
   double s = 0.0;
-  for (std::size_t j = 0; j < kLanes; ++j) s += v[j];
+  for (std::size_t j = 0; j < kLanes; ++j) s += static_cast<double>(v[j]);
   return s;
 }
 

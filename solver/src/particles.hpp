@@ -1,7 +1,9 @@
 #pragma once
 // Particle storage (structure of arrays) and the cell grid (solver.md section 5). Liquid particles are
 // counting-sorted by cell at every step; boundary particles never move and are sorted once. The grid's cell
-// side is 2h plus a skin, so a stale sort stays valid while every particle moved less than skin/2.
+// side is h plus half a skin and a particle gathers from the cells within two of its own (candidates within
+// 2h + skin: about 3.7 per real neighbour in 3D, against 6.4 with cells of 2h), so a stale sort stays valid
+// while every particle moved less than skin/2.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -11,7 +13,7 @@
 namespace slosh::solver::detail {
 
 /// Lanes of the pair loop: arrays are padded by this many entries so a lane block may read past a range.
-inline constexpr std::size_t kLanes = 8;
+inline constexpr std::size_t kLanes = 16;
 /// Position of padding entries: far from everything (finite, so r^2 stays finite).
 inline constexpr double kFar = 1.0e10;
 
@@ -20,12 +22,15 @@ using Vec = std::array<double, D>;
 
 /// Liquid particles. x0/v0/rho0 hold the state at the start of the step (both integrators need it);
 /// a, drho and u (= v + XSPH correction, the position rate) are the rates of the last evaluation;
-/// pr = P/rho^2 and cs = the sound speed used in the viscosity (per evaluation, from the equation of state).
+/// pr = P/rho^2 and csf = the sound speed used in the viscosity (per evaluation, from the equation of state;
+/// kept in single precision only); xf, vf, rhof, prf are single-precision mirrors for the pair loop.
 template <int D>
 struct Fluid {
   std::size_t n = 0;
   std::array<std::vector<double>, D> x, v, x0, v0, a, u, xi;  // xi: initial positions (optional)
-  std::vector<double> rho, rho0, drho, pr, cs;
+  std::vector<double> rho, rho0, drho, pr;
+  std::array<std::vector<float>, D> xf, vf;  ///< xf relative to the grid's centre (Grid::centre)
+  std::vector<float> rhof, prf, csf;
   std::vector<std::uint32_t> id;
   void resize(std::size_t count, bool track) {
     n = count;
@@ -34,16 +39,22 @@ struct Fluid {
       x[d].assign(np, kFar);
       for (auto* w : {&v[d], &x0[d], &v0[d], &a[d], &u[d]}) w->assign(np, 0.0);
       xi[d].assign(track ? np : 0, 0.0);
+      vf[d].assign(np, 0.0f);
+      xf[d].assign(np, 1.0e10f);
     }
-    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) w->assign(np, 1.0);
+    for (auto* w : {&rho, &rho0, &drho, &pr}) w->assign(np, 1.0);
+    for (auto* w : {&rhof, &prf, &csf}) w->assign(np, 1.0f);
     id.assign(np, 0);
   }
   std::size_t bytes() const {
     std::size_t b = id.capacity() * sizeof(std::uint32_t);
-    for (int d = 0; d < D; ++d)
+    for (int d = 0; d < D; ++d) {
       for (auto* w : {&x[d], &v[d], &x0[d], &v0[d], &a[d], &u[d], &xi[d]})
         b += w->capacity() * sizeof(double);
-    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) b += w->capacity() * sizeof(double);
+      b += (xf[d].capacity() + vf[d].capacity()) * sizeof(float);
+    }
+    for (auto* w : {&rho, &rho0, &drho, &pr}) b += w->capacity() * sizeof(double);
+    for (auto* w : {&rhof, &prf, &csf}) b += w->capacity() * sizeof(float);
     return b;
   }
 };
@@ -53,36 +64,41 @@ template <int D>
 struct Boundary {
   std::size_t n = 0;
   std::array<std::vector<double>, D> x;
-  std::vector<double> rho, rho0, drho, pr, cs;
+  std::vector<double> rho, rho0, drho, pr;
+  std::array<std::vector<float>, D> xf;  ///< single-precision mirrors for the pair loop (xf: see Fluid)
+  std::vector<float> rhof, prf, csf;
   std::vector<std::uint8_t> type;
   std::vector<std::uint32_t> id;
   void resize(std::size_t count) {
     n = count;
     const std::size_t np = count + kLanes;
-    for (int d = 0; d < D; ++d) x[d].assign(np, kFar);
-    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) w->assign(np, 1.0);
+    for (int d = 0; d < D; ++d) x[d].assign(np, kFar), xf[d].assign(np, 1.0e10f);
+    for (auto* w : {&rho, &rho0, &drho, &pr}) w->assign(np, 1.0);
+    for (auto* w : {&rhof, &prf, &csf}) w->assign(np, 1.0f);
     type.assign(np, 0);
     id.assign(np, 0);
   }
   std::size_t bytes() const {
     std::size_t b = type.capacity() + id.capacity() * sizeof(std::uint32_t);
-    for (int d = 0; d < D; ++d) b += x[d].capacity() * sizeof(double);
-    for (auto* w : {&rho, &rho0, &drho, &pr, &cs}) b += w->capacity() * sizeof(double);
+    for (int d = 0; d < D; ++d) b += x[d].capacity() * sizeof(double) + xf[d].capacity() * sizeof(float);
+    for (auto* w : {&rho, &rho0, &drho, &pr}) b += w->capacity() * sizeof(double);
+    for (auto* w : {&rhof, &prf, &csf}) b += w->capacity() * sizeof(float);
     return b;
   }
 };
 
-/// Uniform cell grid over the tank's bounding box (with one empty cell of margin on every side, so the
+/// Uniform cell grid over the tank's bounding box (with kReach empty cells of margin on every side, so the
 /// neighbour rows of any occupied cell need no clamping).
 template <int D>
 struct Grid {
+  static constexpr int kReach = 2;  ///< neighbour cells on each side (cell side >= (2h + skin) / kReach)
   Vec<D> lo{};
+  Vec<D> centre{};  ///< origin of the float position mirrors (halves their magnitude, so their rounding)
   double cell = 1.0, inv_cell = 1.0;
   std::array<int, D> n{};
   std::size_t ncells = 0;
   std::vector<std::uint32_t> fstart, bstart;    ///< first particle of each cell (size ncells + 1)
-  std::vector<std::uint32_t> key, perm, count;  ///< sort scratch
-  std::vector<double> scratch;
+  std::vector<std::uint32_t> key, perm, count;  ///< sort scratch (doubles are permuted through Fluid::drho)
   double disp = 0.0;   ///< bound on the displacement of any liquid particle since the last sort, m
   double disp0 = 0.0;  ///< the same for the start-of-step positions x0
   double skin = 0.0;
@@ -93,9 +109,10 @@ struct Grid {
     skin = skin_;
     ncells = 1;
     for (int d = 0; d < D; ++d) {
-      lo[d] = lower[d] - 1.5 * side;
-      n[d] = static_cast<int>(std::ceil((upper[d] - lo[d]) * inv_cell)) + 2;
+      lo[d] = lower[d] - (kReach + 0.5) * side;
+      n[d] = static_cast<int>(std::ceil((upper[d] - lo[d]) * inv_cell)) + kReach + 1;
       ncells *= static_cast<std::size_t>(n[d]);
+      centre[d] = 0.5 * (lower[d] + upper[d]);
     }
     fstart.assign(ncells + 1, 0);
     bstart.assign(ncells + 1, 0);
@@ -105,7 +122,7 @@ struct Grid {
   int coord(double p, int d) const { return static_cast<int>(std::floor((p - lo[d]) * inv_cell)); }
   bool interior(const std::array<int, D>& c) const {
     for (int d = 0; d < D; ++d)
-      if (c[d] < 1 || c[d] > n[d] - 2) return false;
+      if (c[d] < kReach || c[d] > n[d] - 1 - kReach) return false;
     return true;
   }
   std::size_t linear(const std::array<int, D>& c) const {
@@ -126,30 +143,35 @@ struct Grid {
     return c;
   }
   /// The rows of neighbour cells of cell c: [first, last] linear cell indices, contiguous along x.
-  static constexpr int kRows = D == 2 ? 3 : 9;
+  static constexpr int kRows = D == 2 ? 2 * kReach + 1 : (2 * kReach + 1) * (2 * kReach + 1);
   void rows(const std::array<int, D>& c, std::array<std::size_t, 2 * kRows>& out) const {
     int r = 0;
     if constexpr (D == 2) {
-      for (int dz = -1; dz <= 1; ++dz) {
+      for (int dz = -kReach; dz <= kReach; ++dz) {
         const std::size_t base = static_cast<std::size_t>(c[1] + dz) * n[0];
-        out[2 * r] = base + c[0] - 1;
-        out[2 * r + 1] = base + c[0] + 1;
+        out[2 * r] = base + c[0] - kReach;
+        out[2 * r + 1] = base + c[0] + kReach;
         ++r;
       }
     } else {
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -kReach; dz <= kReach; ++dz)
+        for (int dy = -kReach; dy <= kReach; ++dy) {
           const std::size_t base = (static_cast<std::size_t>(c[2] + dz) * n[1] + (c[1] + dy)) * n[0];
-          out[2 * r] = base + c[0] - 1;
-          out[2 * r + 1] = base + c[0] + 1;
+          out[2 * r] = base + c[0] - kReach;
+          out[2 * r + 1] = base + c[0] + kReach;
           ++r;
         }
     }
   }
+  /// The particle index ranges [first, end) of the neighbour rows of cell c, from `start` (fstart or
+  /// bstart).
+  void ranges(const std::array<std::size_t, 2 * kRows>& rw, const std::vector<std::uint32_t>& start,
+              std::array<std::size_t, 2 * kRows>& out) const {
+    for (int r = 0; r < kRows; ++r) out[2 * r] = start[rw[2 * r]], out[2 * r + 1] = start[rw[2 * r + 1] + 1];
+  }
   std::size_t bytes() const {
     return (fstart.capacity() + bstart.capacity() + key.capacity() + perm.capacity() + count.capacity()) *
-               sizeof(std::uint32_t) +
-           scratch.capacity() * sizeof(double);
+           sizeof(std::uint32_t);
   }
 };
 

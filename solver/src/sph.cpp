@@ -32,6 +32,9 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   p.local_c = c.viscosity_sound_speed == "local";
   p.symplectic = c.integrator == "symplectic";
   p.shepard_every = c.shepard_every;
+#if defined(__x86_64__) && defined(__GNUC__)
+  p.avx512 = __builtin_cpu_supports("avx512f");
+#endif
   (void)m;
   return p;
 }
@@ -106,12 +109,12 @@ void Sim<D>::setup_grid() {
   hi.fill(-std::numeric_limits<double>::max());
   for (std::size_t k = 0; k < bd.n; ++k)
     for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], bd.x[d][k]), hi[d] = std::max(hi[d], bd.x[d][k]);
-  // Cell side 2h + skin: the sort stays valid while no particle moved more than skin/2 (solver.md 5).
+  // Cells of (2h + skin) / kReach: the sort stays valid while no particle moved more than skin/2 (solver.md
+  // 5). Cells of h measured 1.4x faster than cells of 2h on the issue-5 box (bench/sph, BENCHMARKS.md).
   const double skin = 0.05 * p.h;
-  g.setup(lo, hi, 2.0 * p.h + skin, skin);
+  g.setup(lo, hi, (2.0 * p.h + skin) / Grid<D>::kReach, skin);
   g.key.assign(std::max(f.n, bd.n) + kLanes, 0);
   g.perm.assign(std::max(f.n, bd.n) + kLanes, 0);
-  g.scratch.assign(std::max(f.n, bd.n) + kLanes, 0.0);
 }
 
 template <int D>
@@ -144,7 +147,9 @@ template <class Arr>
 void Sim<D>::permute(Arr& arr, double pad) {
   using T = typename Arr::value_type;
   if constexpr (std::is_same_v<T, double>) {
-    auto& s = g.scratch;
+    // Scratch: the density rates, dead whenever the liquid is sorted (both integrators recompute them
+    // after a sort before using them); saves a per-particle buffer.
+    auto& s = f.drho;
     const auto* perm = g.perm.data();
     parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t k = lo; k < hi; ++k) s[k] = arr[perm[k]];
@@ -199,17 +204,28 @@ template <int D>
 void Sim<D>::equation_of_state() {
   const double c0 = p.c0, inv_rho0 = 1.0 / p.rho0;
   const bool local = p.local_c;
-  auto eos = [&](double rho, double& pr, double& cs) {
+  auto eos = [&](double rho, double& pr, float& cs) {
     pr = pressure(rho) / (rho * rho);
     // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2) = c0 (rho/rho0)^3 for gamma = 7 (SPHysics).
     const double r = rho * inv_rho0;
-    cs = local ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0;
+    cs = static_cast<float>(
+        local ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0);
   };
+  // The single-precision mirrors of the pair loop are refreshed here, before every rate evaluation.
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) eos(f.rho[i], f.pr[i], f.cs[i]);
+    for (std::size_t i = lo; i < hi; ++i) {
+      eos(f.rho[i], f.pr[i], f.csf[i]);
+      f.rhof[i] = static_cast<float>(f.rho[i]), f.prf[i] = static_cast<float>(f.pr[i]);
+      for (int d = 0; d < D; ++d)
+        f.vf[d][i] = static_cast<float>(f.v[d][i]), f.xf[d][i] = static_cast<float>(f.x[d][i] - g.centre[d]);
+    }
   });
   parallel_for(bd.n, 8192, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t i = lo; i < hi; ++i) eos(bd.rho[i], bd.pr[i], bd.cs[i]);
+    for (std::size_t i = lo; i < hi; ++i) {
+      eos(bd.rho[i], bd.pr[i], bd.csf[i]);
+      bd.rhof[i] = static_cast<float>(bd.rho[i]), bd.prf[i] = static_cast<float>(bd.pr[i]);
+      for (int d = 0; d < D; ++d) bd.xf[d][i] = static_cast<float>(bd.x[d][i] - g.centre[d]);
+    }
   });
 }
 

@@ -22,7 +22,7 @@ struct EvalStats {
   std::size_t nonfinite = 0;
 };
 
-inline constexpr std::size_t kCellGrain = 16;  ///< cells per parallel block (fixed: thread-independent)
+inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 
 Params make_params(const SimulationConfig& c, const TankModel& m);
 

@@ -13,12 +13,86 @@ template <int D>
 using Rows = std::array<std::size_t, 2 * Grid<D>::kRows>;
 
 /// Runs op over the neighbour rows of one cell, from the particles indexed by `start` (fstart or bstart).
-template <int D, bool Moving, class Op, class Acc>
-[[gnu::always_inline]] inline void gather(const Rows<D>& rows, const std::vector<std::uint32_t>& start,
-                                          const std::array<const double*, D>& xb, const Vec<D>& xa,
-                                          double rc2, const Op& op, Acc& acc) {
-  for (int r = 0; r < Grid<D>::kRows; ++r)
-    for_range<D, Moving>(xb, start[rows[2 * r]], start[rows[2 * r + 1] + 1], xa, rc2, op, acc);
+/// (Cutting the rows per particle to the sphere of reach halves the candidates but measured 15 % slower:
+/// short ranges.)
+template <int D, bool Moving, class P, class Op, class Acc>
+[[gnu::always_inline]] inline void gather(const Grid<D>& g, const Rows<D>& rows,
+                                          const std::vector<std::uint32_t>& start,
+                                          const std::array<const P*, D>& xb, const std::array<P, D>& xa,
+                                          P rc2, const Op& op, Acc& acc, bool avx512 = false) {
+  Rows<D> rg;
+  g.ranges(rows, start, rg);
+  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, avx512);
+}
+
+// The rate loop is compiled for AVX-512 and AVX2 besides the portable baseline and the best the CPU supports
+// is chosen at load time (GCC function multi-versioning), unless the whole build targets the build machine
+// (SLOSH_NATIVE). All variants sum in the same order; they may differ in the last bits (FMA contraction).
+#if defined(SLOSH_DISPATCH) && defined(__x86_64__) && defined(__GNUC__)
+#define SLOSH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SLOSH_CLONES
+#endif
+
+/// Rates of the liquid and boundary particles of cells [lo, hi): the solver's hot loop (solver.md 1, 5).
+template <int D, KernelKind K, class T>
+SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::size_t hi) {
+  const Params& p = sim.p;
+  const Grid<D>& g = sim.g;
+  Fluid<D>& f = sim.f;
+  Boundary<D>& bd = sim.bd;
+  const Source<D, T> fs = source_t<D, T>(f), bs = source_t<D, T>(bd);
+  const PairConsts<T> pc(p);
+  const T rc2 = T(p.rc2);
+  const bool avx512 = p.avx512;
+  EvalStats st;
+  Rows<D> rows{};
+  for (std::size_t c = lo; c < hi; ++c) {
+    const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1], b0 = g.bstart[c], b1 = g.bstart[c + 1];
+    if (a0 == a1 && b0 == b1) continue;
+    g.rows(g.unlinear(c), rows);
+    for (std::size_t a = a0; a < a1; ++a) {
+      RateOp<D, K, T> op{pc, sim.ker, fs};
+      std::array<T, D> xa;
+      for (int d = 0; d < D; ++d) xa[d] = fs.x[d][a], op.va[d] = fs.v[d][a];
+      op.rhoa = fs.rho[a], op.pra = fs.pr[a], op.csa = T(fs.cs[a]), op.ra = T(tensile_r(f.pr[a]));
+      op.diffuse = T(p.delta_hc0);
+      typename RateOp<D, K, T>::Acc s{};
+      gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
+      op.src = bs;
+      gather<D, false>(g, rows, g.bstart, bs.x, xa, rc2, op, s, avx512);
+      // Body forces in the tank frame: gravity and f_frame = -a_g along x (solver.md, Excitation).
+      double amag = 0.0, umag = 0.0, check = 0.0;
+      for (int d = 0; d < D; ++d) {
+        double acc = lane_sum(s.acc[d]);
+        if (d == 0) acc -= ag;
+        if (d == D - 1) acc -= p.g;
+        f.a[d][a] = acc;
+        f.u[d][a] = f.v[d][a] + p.xsph * lane_sum(s.xs[d]);
+        amag += acc * acc;
+        umag += f.u[d][a] * f.u[d][a];
+        check += acc;
+      }
+      f.drho[a] = lane_sum(s.cont);
+      st.de += p.mass * lane_sum(s.de);
+      for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
+      st.max_acc = std::max(st.max_acc, std::sqrt(amag));
+      st.max_u = std::max(st.max_u, std::sqrt(umag));
+      if (!std::isfinite(check + f.drho[a])) ++st.nonfinite;
+    }
+    // Boundary particles only need the continuity equation, from liquid neighbours (boundaries are at rest).
+    for (std::size_t a = b0; a < b1; ++a) {
+      RateOp<D, K, T> op{pc, sim.ker, fs};
+      std::array<T, D> xa;
+      for (int d = 0; d < D; ++d) xa[d] = bs.x[d][a], op.va[d] = T(0);
+      op.rhoa = bs.rho[a], op.pra = bs.pr[a], op.csa = T(bs.cs[a]), op.ra = T(tensile_r(bd.pr[a]));
+      typename RateOp<D, K, T>::Acc s{};
+      gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
+      bd.drho[a] = lane_sum(s.cont);
+      for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
+    }
+  }
+  return st;
 }
 
 }  // namespace
@@ -28,57 +102,10 @@ template <KernelKind K>
 EvalStats Sim<D>::evaluate_k(double ag) {
   const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
   blocks.assign(nblk, EvalStats{});
-  const Source<D> fs = source(f), bs = source(bd);
+  const bool single = cfg.precision == "single";
   parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
-    EvalStats st;
-    Rows<D> rows{};
-    for (std::size_t c = lo; c < hi; ++c) {
-      const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1], b0 = g.bstart[c], b1 = g.bstart[c + 1];
-      if (a0 == a1 && b0 == b1) continue;
-      g.rows(g.unlinear(c), rows);
-      for (std::size_t a = a0; a < a1; ++a) {
-        RateOp<D, K> op{p, ker, fs};
-        Vec<D> xa;
-        for (int d = 0; d < D; ++d) xa[d] = f.x[d][a], op.va[d] = f.v[d][a];
-        op.rhoa = f.rho[a], op.pra = f.pr[a], op.csa = f.cs[a], op.ra = tensile_r(f.pr[a]);
-        op.diffuse = p.delta_hc0;
-        typename RateOp<D, K>::Acc s{};
-        gather<D, true>(rows, g.fstart, fs.x, xa, p.rc2, op, s);
-        op.src = bs;
-        gather<D, false>(rows, g.bstart, bs.x, xa, p.rc2, op, s);
-        // Body forces in the tank frame: gravity and f_frame = -a_g along x (solver.md, Excitation).
-        double amag = 0.0, umag = 0.0, check = 0.0;
-        for (int d = 0; d < D; ++d) {
-          double acc = lane_sum(s.acc[d]);
-          if (d == 0) acc -= ag;
-          if (d == D - 1) acc -= p.g;
-          f.a[d][a] = acc;
-          f.u[d][a] = f.v[d][a] + p.xsph * lane_sum(s.xs[d]);
-          amag += acc * acc;
-          umag += f.u[d][a] * f.u[d][a];
-          check += acc;
-        }
-        f.drho[a] = lane_sum(s.cont);
-        st.de += p.mass * lane_sum(s.de);
-        for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, s.mu[j]);
-        st.max_acc = std::max(st.max_acc, std::sqrt(amag));
-        st.max_u = std::max(st.max_u, std::sqrt(umag));
-        if (!std::isfinite(check + f.drho[a])) ++st.nonfinite;
-      }
-      // Boundary particles only need the continuity equation, from liquid neighbours (boundaries are at
-      // rest).
-      for (std::size_t a = b0; a < b1; ++a) {
-        RateOp<D, K> op{p, ker, fs};
-        Vec<D> xa;
-        for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a], op.va[d] = 0.0;
-        op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.cs[a], op.ra = tensile_r(bd.pr[a]);
-        typename RateOp<D, K>::Acc s{};
-        gather<D, true>(rows, g.fstart, fs.x, xa, p.rc2, op, s);
-        bd.drho[a] = lane_sum(s.cont);
-        for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, s.mu[j]);
-      }
-    }
-    blocks[lo / kCellGrain] = st;
+    blocks[lo / kCellGrain] =
+        single ? rate_cells<D, K, float>(*this, ag, lo, hi) : rate_cells<D, K, double>(*this, ag, lo, hi);
   });
   EvalStats all;
   for (const auto& b : blocks) {
@@ -119,9 +146,9 @@ void Sim<D>::shepard_k() {
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = f.x[d][a];
         typename ShepardOp<D, K>::Acc s{};
-        gather<D, true>(rows, g.fstart, fs.x, xa, p.rc2, op, s);
+        gather<D, true>(g, rows, g.fstart, fs.x, xa, p.rc2, op, s);
         op.src = bs;
-        gather<D, false>(rows, g.bstart, bs.x, xa, p.rc2, op, s);
+        gather<D, false>(g, rows, g.bstart, bs.x, xa, p.rc2, op, s);
         out[a] = lane_sum(s.num) / lane_sum(s.den);
       }
     }

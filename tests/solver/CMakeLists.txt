@@ -6,7 +6,7 @@ target_include_directories(solver_unit PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 # Free decay (test_free_decay.cpp) and harmonic (test_harmonic.cpp) are written but NOT yet registered: at the
 # coarse sizes chosen for the budget they are dominated by wall friction of the artificial viscosity (see the
 # comments there); they need the paper's aspect ratio D/L = 0.67 and a wider 3D box, i.e. more particles.
-slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp LIBS slosh::solver LABEL validation)
+slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp test_precision.cpp LIBS slosh::solver LABEL validation)
 # Candidates being verified (not yet part of ctest): free decay 2D and the harmonic comparison.
 add_executable(solver_validation_pending test_free_decay.cpp test_harmonic.cpp)
 target_link_libraries(solver_validation_pending PRIVATE slosh_test_main slosh::solver slosh::warnings)

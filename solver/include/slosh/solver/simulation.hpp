@@ -86,9 +86,11 @@ struct SimulationConfig {
   std::string tensile =
       "auto";  ///< tensile correction (Monaghan 2000): "auto" (on with cubic-spline) | "on" | "off"
   std::string integrator = "predictor-corrector";  ///< "predictor-corrector" (Monaghan 1989) | "symplectic"
-  double cfl = 0.2;                                ///< Courant number of the variable time step
-  double first_dt = 5.0e-5;                        ///< first time step, s
-  int boundary_layers = 2;  ///< dynamic boundary layers (Crespo et al. 2007); 1 .. ceil(2h/dx)
+  std::string precision =
+      "single";              ///< pair arithmetic: "single" (float, r_ab from double positions) | "double"
+  double cfl = 0.2;          ///< Courant number of the variable time step
+  double first_dt = 5.0e-5;  ///< first time step, s
+  int boundary_layers = 2;   ///< dynamic boundary layers (Crespo et al. 2007); 1 .. ceil(2h/dx)
 
   // --- execution and output
   int threads = 0;  ///< 0 = all cores

@@ -1,0 +1,52 @@
+// issue 5: the single-precision pair arithmetic (the default) checked against double precision on the probes.
+// A 2D box under harmonic base motion for 1 s; the wall elevations and the base shear and moment of the two
+// runs must agree to 1e-4 of their peaks. Where the tolerance comes from: it is 100 times tighter than the
+// tightest accuracy the solver's verification asks of these probes (the 1-2 % of solver.md section 6), so the
+// float path cannot move any verified number; the observed difference is about 1e-7 (float rounding).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "probe_io.hpp"
+#include "slosh/solver/simulation.hpp"
+
+using namespace slosh::solver;
+
+TEST_CASE("precision: single-precision pair arithmetic equals double on the probes (2D harmonic, 1 s)") {
+  auto run = [](const std::string& precision) {
+    SimulationConfig c;
+    c.dim = 2;
+    c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.6");
+    c.fill = 0.3;
+    c.dx = 0.015;
+    c.duration = 1.0;
+    c.output_dt = 0.01;
+    c.excitation = Excitation::harmonic(0.05 * 9.81, 1.0);
+    c.checkpoint_minutes = 0;
+    c.pressure_series_dt = 0;
+    c.precision = precision;
+    c.out_dir = slosh::test::scratch_dir("precision-" + precision);
+    const auto s = run_simulation(c);
+    auto rows = slosh::test::read_csv_rows(s.probes_csv);
+    std::filesystem::remove_all(c.out_dir);
+    return rows;
+  };
+  const auto single = run("single"), dbl = run("double");
+  REQUIRE(single.size() == dbl.size());
+  REQUIRE(single.size() > 90);
+  // Columns: t, ag, eta_pos, eta_neg, ke, roof_force, base_shear, base_moment, mass, dt.
+  for (std::size_t k : {2u, 3u, 6u, 7u}) {
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < dbl.size(); ++i) {
+      peak = std::max(peak, std::abs(dbl[i][k]));
+      diff = std::max(diff, std::abs(single[i][k] - dbl[i][k]));
+    }
+    std::printf(
+        "precision: column %zu peak %.5g, max |single - double| %.3g (%.2g of the peak, tolerance 1e-4)\n", k,
+        peak, diff, diff / peak);
+    CHECK(peak > 0);
+    CHECK(diff <= 1e-4 * peak);
+  }
+}
