@@ -8,11 +8,11 @@ namespace slosh::pipeline {
 std::vector<Preset> builtin_presets() {
   return {
       {"quick",
-       "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH over a 12 s strong-motion "
-       "window",
+       "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH (dx = 0.2 m, L/dx = 15) over "
+       "a 10 s strong-motion window",
        {{"solver.dim", "3"},
-        {"solver.dx", "0.15"},
-        {"solver.window", "12.0"},
+        {"solver.dx", "0.2"},
+        {"solver.window", "10.0"},
         {"solver.window_start", "\"auto\""},
         {"solver.output_dt", "0.02"},
         {"solver.vtk_dt", "0.0"},

@@ -206,43 +206,54 @@ template <int D, bool Moving, class Op, class Acc>
   for_ranges<D, Moving, 1>(xb, std::array<std::size_t, 2>{b0, b1}, 1, xa, rc2, op, acc);
 }
 
-/// Read-only view of the particles b in T (double: the state arrays; float: the single-precision mirrors of
-/// the pair loop, positions relative to the grid's centre).
+/// Read-only view of the particles b in T. Double: the state arrays (stride 1). Float: the pair loop's
+/// mirrors, positions relative to the grid's centre and the rest in one record per particle (kRecF or kRecB
+/// floats, `stride`). (Loading 16 records whole and transposing them in registers measured no faster on
+/// this machine's AMD EPYC than the compiler's per-element loads, so it is not done.)
 template <int D, class T = double>
 struct Source {
   std::array<const T*, D> x{};
   std::array<const T*, D> v{};
   const T *rho = nullptr, *pr = nullptr;
+  std::size_t stride = 1;     ///< of v, rho and pr
   const float* cs = nullptr;  ///< sound speed (single precision in both: it only scales the viscosity)
+  std::size_t cs_stride = 1;
+  const float* rec = nullptr;  ///< float records (float sources)
 };
 
 template <int D>
 inline Source<D> source(const Fluid<D>& f) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = f.x[d].data(), s.v[d] = f.v[d].data();
-  s.rho = f.rho.data(), s.pr = f.pr.data(), s.cs = f.csf.data();
+  s.rho = f.rho.data(), s.pr = f.pr.data();
+  s.cs = f.rec.data() + kRecCs, s.cs_stride = kRecF;
   return s;
 }
 template <int D>
 inline Source<D> source(const Boundary<D>& bd) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = bd.x[d].data(), s.v[d] = nullptr;
-  s.rho = bd.rho.data(), s.pr = bd.pr.data(), s.cs = bd.csf.data();
+  s.rho = bd.rho.data(), s.pr = bd.pr.data();
+  s.cs = bd.rec.data() + kRecCs, s.cs_stride = kRecB;
   return s;
 }
 /// The single-precision mirrors (filled by the equation of state before every rate evaluation).
 template <int D>
 inline Source<D, float> source_f(const Fluid<D>& f) {
   Source<D, float> s;
-  for (int d = 0; d < D; ++d) s.x[d] = f.xf[d].data(), s.v[d] = f.vf[d].data();
-  s.rho = f.rhof.data(), s.pr = f.prf.data(), s.cs = f.csf.data();
+  const float* r = f.rec.data();
+  for (int d = 0; d < D; ++d) s.x[d] = f.xf[d].data(), s.v[d] = r + kRecV + d;
+  s.rho = r + kRecRho, s.pr = r + kRecPr, s.stride = kRecF;
+  s.cs = r + kRecCs, s.cs_stride = kRecF, s.rec = r;
   return s;
 }
 template <int D>
 inline Source<D, float> source_f(const Boundary<D>& bd) {
   Source<D, float> s;
+  const float* r = bd.rec.data();
   for (int d = 0; d < D; ++d) s.x[d] = bd.xf[d].data(), s.v[d] = nullptr;
-  s.rho = bd.rhof.data(), s.pr = bd.prf.data(), s.cs = bd.csf.data();
+  s.rho = r + kRecRho, s.pr = r + kRecPr, s.stride = kRecB;
+  s.cs = r + kRecCs, s.cs_stride = kRecB, s.rec = r;
   return s;
 }
 template <int D, class T>
@@ -294,24 +305,33 @@ struct RateOp {
     T acc[D][kLanes] = {}, xs[D][kLanes] = {}, cont[kLanes] = {}, de[kLanes] = {}, mu[kLanes] = {};
   };
 
+  /// Neighbour b read through the source arrays (any precision).
   template <bool Moving>
   [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D, T> dr,
                                           T r2) const {
+    T vb[D];
+    const std::size_t k = b * src.stride;
+    for_dims<D>([&](auto d) { vb[d] = Moving ? src.v[d][k] : T(0); });
+    math<Moving>(s, j, in, dr, r2, vb, src.rho[k], src.pr[k], T(src.cs[b * src.cs_stride]));
+  }
+
+  template <bool Moving>
+  [[gnu::always_inline]] inline void math(Acc& s, std::size_t j, bool in, const Rab<D, T> dr, T r2,
+                                          const T* vb, const T rb, const T prb, const T csb) const {
     const T r = std::sqrt(r2);
     const T F = ker.template f_in<K>(r);
     const T W = ker.template w_in<K>(r);
     T dv[D];
     T vr = 0;
     for_dims<D>([&](auto d) {
-      dv[d] = Moving ? va[d] - src.v[d][b] : va[d];
+      dv[d] = va[d] - vb[d];
       vr += dv[d] * dr[d];
     });
-    const T rb = src.rho[b], prb = src.pr[b];
     const T inv_rsum = T(1) / (rhoa + rb);  // 1 / (2 rho_bar)
     const T inv_r2e = T(1) / (r2 + p.eta2);
     const T m = in ? p.mass : T(0);
     const T muab = p.h * vr * inv_r2e;
-    const T pi_raw = -p.alpha * (csa + T(src.cs[b])) * muab * inv_rsum;  // -alpha c_bar mu / rho_bar
+    const T pi_raw = -p.alpha * (csa + csb) * muab * inv_rsum;  // -alpha c_bar mu / rho_bar
     const T pi = vr < T(0) ? pi_raw : T(0);
     const T fw = W * p.inv_wdp, f2 = fw * fw;
     const T tens = p.tensile * f2 * f2 * (ra + (prb > T(0) ? T(0.01) * prb : T(-0.2) * prb));
@@ -390,8 +410,8 @@ struct ForceOp {
     for_dims<D>([&](auto d) { vr -= src.v[d][b] * dr[d]; });
     const double rb = src.rho[b], prb = src.pr[b];
     const double muab = p.h * vr / (r2 + p.eta2);
-    const double pi =
-        vr < 0.0 ? -p.alpha * 0.5 * (csa + double(src.cs[b])) * muab / (0.5 * (rhoa + rb)) : 0.0;
+    const double cb = double(src.cs[b * src.cs_stride]);
+    const double pi = vr < 0.0 ? -p.alpha * 0.5 * (csa + cb) * muab / (0.5 * (rhoa + rb)) : 0.0;
     const double fw = W * p.inv_wdp, f2 = fw * fw;
     const double tens = p.tensile * f2 * f2 * (ra + tensile_r(prb));
     const double m2F = in ? p.mass * p.mass * F : 0.0;

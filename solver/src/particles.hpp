@@ -16,45 +16,49 @@ namespace slosh::solver::detail {
 inline constexpr std::size_t kLanes = 16;
 /// Position of padding entries: far from everything (finite, so r^2 stays finite).
 inline constexpr double kFar = 1.0e10;
+/// Float records of the pair loop: liquid [rho, P/rho^2, c, 0, v (D), 0...] (8 floats), boundary the first
+/// four (Fluid::rec, Boundary::rec): a neighbour's fields share a cache line.
+inline constexpr std::size_t kRecF = 8, kRecB = 4;
+inline constexpr std::size_t kRecRho = 0, kRecPr = 1, kRecCs = 2, kRecV = 4;
 
 template <int D>
 using Vec = std::array<double, D>;
 
 /// Liquid particles. x0/v0/rho0 hold the state at the start of the step (both integrators need it);
-/// a, drho and u (= v + XSPH correction, the position rate) are the rates of the last evaluation;
-/// pr = P/rho^2 and csf = the sound speed used in the viscosity (per evaluation, from the equation of state;
-/// kept in single precision only); xf, vf, rhof, prf are single-precision mirrors for the pair loop.
+/// a, drho and xs (the XSPH correction: positions move with v + xs; single precision, 1e-7 of a small
+/// term) are the rates of the last evaluation;
+/// pr = P/rho^2 (per evaluation, from the equation of state); xf (relative to Grid::centre) and rec (rho, pr,
+/// the sound speed of the viscosity, v) are the single-precision mirrors of the pair loop.
 template <int D>
 struct Fluid {
   std::size_t n = 0;
-  std::array<std::vector<double>, D> x, v, x0, v0, a, u, xi;  // xi: initial positions (optional)
+  std::array<std::vector<double>, D> x, v, x0, v0, a, xi;  // xi: initial positions (optional)
   std::vector<double> rho, rho0, drho, pr;
-  std::array<std::vector<float>, D> xf, vf;  ///< xf relative to the grid's centre (Grid::centre)
-  std::vector<float> rhof, prf, csf;
+  std::array<std::vector<float>, D> xs, xf;
+  std::vector<float> rec;  ///< kRecF floats per particle
   std::vector<std::uint32_t> id;
   void resize(std::size_t count, bool track) {
     n = count;
     const std::size_t np = count + kLanes;
     for (int d = 0; d < D; ++d) {
       x[d].assign(np, kFar);
-      for (auto* w : {&v[d], &x0[d], &v0[d], &a[d], &u[d]}) w->assign(np, 0.0);
+      for (auto* w : {&v[d], &x0[d], &v0[d], &a[d]}) w->assign(np, 0.0);
+      xs[d].assign(np, 0.0f);
       xi[d].assign(track ? np : 0, 0.0);
-      vf[d].assign(np, 0.0f);
       xf[d].assign(np, 1.0e10f);
     }
     for (auto* w : {&rho, &rho0, &drho, &pr}) w->assign(np, 1.0);
-    for (auto* w : {&rhof, &prf, &csf}) w->assign(np, 1.0f);
+    rec.assign(np * kRecF, 1.0f);
     id.assign(np, 0);
   }
   std::size_t bytes() const {
     std::size_t b = id.capacity() * sizeof(std::uint32_t);
     for (int d = 0; d < D; ++d) {
-      for (auto* w : {&x[d], &v[d], &x0[d], &v0[d], &a[d], &u[d], &xi[d]})
-        b += w->capacity() * sizeof(double);
-      b += (xf[d].capacity() + vf[d].capacity()) * sizeof(float);
+      for (auto* w : {&x[d], &v[d], &x0[d], &v0[d], &a[d], &xi[d]}) b += w->capacity() * sizeof(double);
+      b += (xf[d].capacity() + xs[d].capacity()) * sizeof(float);
     }
     for (auto* w : {&rho, &rho0, &drho, &pr}) b += w->capacity() * sizeof(double);
-    for (auto* w : {&rhof, &prf, &csf}) b += w->capacity() * sizeof(float);
+    b += rec.capacity() * sizeof(float);
     return b;
   }
 };
@@ -65,8 +69,8 @@ struct Boundary {
   std::size_t n = 0;
   std::array<std::vector<double>, D> x;
   std::vector<double> rho, rho0, drho, pr;
-  std::array<std::vector<float>, D> xf;  ///< single-precision mirrors for the pair loop (xf: see Fluid)
-  std::vector<float> rhof, prf, csf;
+  std::array<std::vector<float>, D> xf;  ///< single-precision mirrors for the pair loop (see Fluid)
+  std::vector<float> rec;                ///< kRecB floats per particle
   std::vector<std::uint8_t> type;
   std::vector<std::uint32_t> id;
   void resize(std::size_t count) {
@@ -74,7 +78,7 @@ struct Boundary {
     const std::size_t np = count + kLanes;
     for (int d = 0; d < D; ++d) x[d].assign(np, kFar), xf[d].assign(np, 1.0e10f);
     for (auto* w : {&rho, &rho0, &drho, &pr}) w->assign(np, 1.0);
-    for (auto* w : {&rhof, &prf, &csf}) w->assign(np, 1.0f);
+    rec.assign(np * kRecB, 1.0f);
     type.assign(np, 0);
     id.assign(np, 0);
   }
@@ -82,7 +86,7 @@ struct Boundary {
     std::size_t b = type.capacity() + id.capacity() * sizeof(std::uint32_t);
     for (int d = 0; d < D; ++d) b += x[d].capacity() * sizeof(double) + xf[d].capacity() * sizeof(float);
     for (auto* w : {&rho, &rho0, &drho, &pr}) b += w->capacity() * sizeof(double);
-    for (auto* w : {&rhof, &prf, &csf}) b += w->capacity() * sizeof(float);
+    b += rec.capacity() * sizeof(float);
     return b;
   }
 };

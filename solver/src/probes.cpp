@@ -61,7 +61,8 @@ ForceBlock boundary_forces(const Sim<D>& s) {
         ForceOp<D, K> op{s.p, s.ker, fs};
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a];
-        op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.csf[a], op.ra = tensile_r(bd.pr[a]);
+        op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.rec[a * kRecB + kRecCs],
+        op.ra = tensile_r(bd.pr[a]);
         typename ForceOp<D, K>::Acc acc{};
         for (int r = 0; r < Grid<D>::kRows; ++r)
           for_range<D, true>(fs.x, g.fstart[rows[2 * r]], g.fstart[rows[2 * r + 1] + 1], xa, s.p.rc2, op,

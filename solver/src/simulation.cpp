@@ -39,11 +39,11 @@ MemoryEstimate estimate(const SimulationConfig& config) {
   MemoryEstimate e;
   e.particles = count_particles(config);
   const std::size_t d = static_cast<std::size_t>(config.dim);
-  // Liquid: x, v, x0, v0, a, u (d each) + rho, rho0, drho, pr (double) + sort keys (2 uint32) + id + float
-  // mirrors x, v (d each), rho, pr, cs; boundary: x (d) + 4 doubles + type + id + float x (d), rho, pr, cs.
-  // (detail::Fluid / detail::Boundary; cells of (2h + skin) / 2.)
-  const std::size_t liquid = (6 * d + (config.track_displacement ? d : 0) + 4) * 8 + 3 * 4 + (2 * d + 3) * 4;
-  const std::size_t boundary = (d + 4) * 8 + 1 + 4 + (d + 3) * 4;
+  // Liquid: x, v, x0, v0, a (d each) + rho, rho0, drho, pr (double) + sort keys (2 uint32) + id + float xs,
+  // xf (d each) and the 8-float record; boundary: x (d) + 4 doubles + type + id + float xf (d) and a 4-float
+  // record. (detail::Fluid / detail::Boundary; cells of (2h + skin) / 2.)
+  const std::size_t liquid = (5 * d + (config.track_displacement ? d : 0) + 4) * 8 + 3 * 4 + (2 * d + 8) * 4;
+  const std::size_t boundary = (d + 4) * 8 + 1 + 4 + (d + 4) * 4;
   const double h = config.smoothing_length(), side = 1.025 * h;
   const auto m = detail::tank_model(config);
   const double ext = 2.0 * (m.half_x + config.boundary_layers * config.dx) + 4 * side;

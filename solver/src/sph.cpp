@@ -110,7 +110,8 @@ void Sim<D>::setup_grid() {
   for (std::size_t k = 0; k < bd.n; ++k)
     for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], bd.x[d][k]), hi[d] = std::max(hi[d], bd.x[d][k]);
   // Cells of (2h + skin) / kReach: the sort stays valid while no particle moved more than skin/2 (solver.md
-  // 5). Cells of h measured 1.4x faster than cells of 2h on the issue-5 box (bench/sph, BENCHMARKS.md).
+  // 5). Cells of h and of 2h measured the same with the AVX-512 compaction (bench/sph, 3D dx 0.05: 2.0e8
+  // pairs/s per core both); cells of h give the scalar compaction of other CPUs 1.7x fewer candidates.
   const double skin = 0.05 * p.h;
   g.setup(lo, hi, (2.0 * p.h + skin) / Grid<D>::kReach, skin);
   g.key.assign(std::max(f.n, bd.n) + kLanes, 0);
@@ -204,26 +205,29 @@ template <int D>
 void Sim<D>::equation_of_state() {
   const double c0 = p.c0, inv_rho0 = 1.0 / p.rho0;
   const bool local = p.local_c;
-  auto eos = [&](double rho, double& pr, float& cs) {
+  auto eos = [&](double rho, double& pr, float* rec) {
     pr = pressure(rho) / (rho * rho);
     // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2) = c0 (rho/rho0)^3 for gamma = 7 (SPHysics).
     const double r = rho * inv_rho0;
-    cs = static_cast<float>(
-        local ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0);
+    const double cs =
+        local ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0;
+    rec[kRecRho] = static_cast<float>(rho), rec[kRecPr] = static_cast<float>(pr);
+    rec[kRecCs] = static_cast<float>(cs), rec[3] = 0.0f;
   };
   // The single-precision mirrors of the pair loop are refreshed here, before every rate evaluation.
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
-      eos(f.rho[i], f.pr[i], f.csf[i]);
-      f.rhof[i] = static_cast<float>(f.rho[i]), f.prf[i] = static_cast<float>(f.pr[i]);
+      float* rec = f.rec.data() + i * kRecF;
+      eos(f.rho[i], f.pr[i], rec);
+      for (std::size_t k = kRecV; k < kRecF; ++k) rec[k] = 0.0f;
       for (int d = 0; d < D; ++d)
-        f.vf[d][i] = static_cast<float>(f.v[d][i]), f.xf[d][i] = static_cast<float>(f.x[d][i] - g.centre[d]);
+        rec[kRecV + d] = static_cast<float>(f.v[d][i]),
+                    f.xf[d][i] = static_cast<float>(f.x[d][i] - g.centre[d]);
     }
   });
   parallel_for(bd.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
-      eos(bd.rho[i], bd.pr[i], bd.csf[i]);
-      bd.rhof[i] = static_cast<float>(bd.rho[i]), bd.prf[i] = static_cast<float>(bd.pr[i]);
+      eos(bd.rho[i], bd.pr[i], bd.rec.data() + i * kRecB);
       for (int d = 0; d < D; ++d) bd.xf[d][i] = static_cast<float>(bd.x[d][i] - g.centre[d]);
     }
   });

@@ -80,7 +80,7 @@ class Sim {
   EvalStats evaluate_k(double ag);
   template <KernelKind K>
   void shepard_k();
-  void update(double hdt, double max_u);
+  void update(double hdt, double max_u, bool rates_at_start);
   void begin_step();
   void save_start();
   template <class Arr>

@@ -54,8 +54,10 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     for (std::size_t a = a0; a < a1; ++a) {
       RateOp<D, K, T> op{pc, sim.ker, fs};
       std::array<T, D> xa;
-      for (int d = 0; d < D; ++d) xa[d] = fs.x[d][a], op.va[d] = fs.v[d][a];
-      op.rhoa = fs.rho[a], op.pra = fs.pr[a], op.csa = T(fs.cs[a]), op.ra = T(tensile_r(f.pr[a]));
+      const std::size_t k = a * fs.stride;
+      for (int d = 0; d < D; ++d) xa[d] = fs.x[d][a], op.va[d] = fs.v[d][k];
+      op.rhoa = fs.rho[k], op.pra = fs.pr[k], op.csa = T(fs.cs[a * fs.cs_stride]);
+      op.ra = T(tensile_r(f.pr[a]));
       op.diffuse = T(p.delta_hc0);
       typename RateOp<D, K, T>::Acc s{};
       gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
@@ -68,9 +70,11 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
         if (d == 0) acc -= ag;
         if (d == D - 1) acc -= p.g;
         f.a[d][a] = acc;
-        f.u[d][a] = f.v[d][a] + p.xsph * lane_sum(s.xs[d]);
+        const float xs = static_cast<float>(p.xsph * lane_sum(s.xs[d]));
+        f.xs[d][a] = xs;
+        const double u = f.v[d][a] + static_cast<double>(xs);  // the position rate
         amag += acc * acc;
-        umag += f.u[d][a] * f.u[d][a];
+        umag += u * u;
         check += acc;
       }
       f.drho[a] = lane_sum(s.cont);
@@ -85,7 +89,9 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       RateOp<D, K, T> op{pc, sim.ker, fs};
       std::array<T, D> xa;
       for (int d = 0; d < D; ++d) xa[d] = bs.x[d][a], op.va[d] = T(0);
-      op.rhoa = bs.rho[a], op.pra = bs.pr[a], op.csa = T(bs.cs[a]), op.ra = T(tensile_r(bd.pr[a]));
+      const std::size_t k = a * bs.stride;
+      op.rhoa = bs.rho[k], op.pra = bs.pr[k], op.csa = T(bs.cs[a * bs.cs_stride]);
+      op.ra = T(tensile_r(bd.pr[a]));
       typename RateOp<D, K, T>::Acc s{};
       gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
       bd.drho[a] = lane_sum(s.cont);
@@ -165,13 +171,19 @@ void Sim<D>::shepard() {
 }
 
 template <int D>
-void Sim<D>::update(double hdt, double max_u) {
-  // phi = phi0 + hdt * rate (both predictor-corrector stages and the symplectic half step).
+void Sim<D>::update(double hdt, double max_u, bool rates_at_start) {
+  // phi = phi0 + hdt * rate (both predictor-corrector stages and the symplectic half step). The position
+  // rate is v + xs with v of the evaluation: the start-of-step v0 (rates_at_start) or the current v.
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (int d = 0; d < D; ++d) {
-      const double *x0 = f.x0[d].data(), *v0 = f.v0[d].data(), *u = f.u[d].data(), *a = f.a[d].data();
+      const double *x0 = f.x0[d].data(), *v0 = f.v0[d].data(), *a = f.a[d].data();
+      const double* ve = rates_at_start ? v0 : f.v[d].data();
+      const float* xs = f.xs[d].data();
       double *x = f.x[d].data(), *v = f.v[d].data();
-      for (std::size_t i = lo; i < hi; ++i) x[i] = x0[i] + hdt * u[i], v[i] = v0[i] + hdt * a[i];
+      for (std::size_t i = lo; i < hi; ++i) {
+        x[i] = x0[i] + hdt * (ve[i] + static_cast<double>(xs[i]));
+        v[i] = v0[i] + hdt * a[i];
+      }
     }
     for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho0[i] + hdt * f.drho[i];
   });
@@ -204,17 +216,17 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
   equation_of_state();
   const EvalStats s1 = evaluate(ag_n);
   save_start();
-  update(0.5 * h, s1.max_u);
+  update(0.5 * h, s1.max_u, true);
   ensure_grid(true);
   equation_of_state();
   const EvalStats s2 = evaluate(ag_half);
   if (!p.symplectic) {
-    update(h, s2.max_u);
+    update(h, s2.max_u, false);
   } else {
     parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) {
         for (int d = 0; d < D; ++d) {
-          const double xs = f.u[d][i] - f.v[d][i];
+          const double xs = static_cast<double>(f.xs[d][i]);
           const double vn = f.v0[d][i] + h * f.a[d][i];
           f.x[d][i] += 0.5 * h * (vn + xs);
           f.v[d][i] = vn;
@@ -236,12 +248,12 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
   check_health();
 }
 
-#define SLOSH_INSTANTIATE(D)                    \
-  template EvalStats Sim<D>::evaluate(double);  \
-  template void Sim<D>::shepard();              \
-  template void Sim<D>::update(double, double); \
-  template void Sim<D>::begin_step();           \
-  template void Sim<D>::save_start();           \
+#define SLOSH_INSTANTIATE(D)                          \
+  template EvalStats Sim<D>::evaluate(double);        \
+  template void Sim<D>::shepard();                    \
+  template void Sim<D>::update(double, double, bool); \
+  template void Sim<D>::begin_step();                 \
+  template void Sim<D>::save_start();                 \
   template void Sim<D>::advance(double, double, double);
 SLOSH_INSTANTIATE(2)
 SLOSH_INSTANTIATE(3)
