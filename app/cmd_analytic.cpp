@@ -23,21 +23,6 @@ namespace {
 
 namespace an = slosh::analytic;
 
-std::vector<double> parse_list(const std::string& text, const char* what) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0')
-      throw InputError(fmt::format("{} '{}': '{}' is not a number", what, text, item));
-    out.push_back(v);
-  }
-  if (out.empty()) throw InputError(fmt::format("{}: empty list", what));
-  return out;
-}
-
 struct MotionArgs {
   std::string motion, scale_pga, units;
 };

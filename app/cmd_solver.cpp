@@ -23,19 +23,6 @@ struct SimulateArgs {
   bool count_only = false, paper_counts = false;
 };
 
-std::vector<double> parse_list(const std::string& text, const char* option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') throw InputError(fmt::format("{}: '{}' is not a number", option, item));
-    out.push_back(v);
-  }
-  return out;
-}
-
 solver::Excitation make_motion(const SimulateArgs& a) {
   if (a.motion == "none" || a.motion.rfind("harmonic:", 0) == 0) {
     if (!a.scale_pga.empty())

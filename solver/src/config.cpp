@@ -4,6 +4,7 @@
 #include <string>
 
 #include "slosh/common/error.hpp"
+#include "slosh/common/key_values.hpp"
 #include "slosh/common/units.hpp"
 #include "slosh/solver/kernel.hpp"
 #include "slosh/solver/simulation.hpp"
@@ -35,17 +36,7 @@ Excitation Excitation::parse(std::string_view text) {
   if (text.substr(0, prefix.size()) != prefix)
     throw InputError(
         fmt::format("motion '{}': expected a record file, 'none' or 'harmonic:a0=0.02g,f=0.4'", text));
-  std::map<std::string, std::string> kv;
-  std::string_view rest = text.substr(prefix.size());
-  while (!rest.empty()) {
-    const auto comma = rest.find(',');
-    const std::string_view item = rest.substr(0, comma);
-    rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-    const auto eq = item.find('=');
-    if (eq == std::string_view::npos)
-      throw InputError(fmt::format("motion '{}': '{}' is not KEY=VALUE", text, item));
-    kv[std::string(item.substr(0, eq))] = std::string(item.substr(eq + 1));
-  }
+  auto kv = split_key_values(text.substr(prefix.size()), fmt::format("motion '{}'", text));
   if (!kv.count("a0") || !kv.count("f"))
     throw InputError(fmt::format("motion '{}': harmonic needs a0= and f=", text));
   const double a0 = parse_acceleration(kv["a0"]);

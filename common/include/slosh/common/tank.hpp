@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "slosh/common/error.hpp"
+#include "slosh/common/key_values.hpp"
 #include "slosh/common/units.hpp"
 
 namespace slosh {
@@ -67,29 +68,24 @@ struct Tank {
   static Tank parse(std::string_view text) {
     const auto colon = text.find(':');
     if (colon == std::string_view::npos)
-      throw InputError(fmt::format("tank spec '{}': expected box:L=..,B=..,H=.. or cylinder:R=..,H=..", text));
+      throw InputError(
+          fmt::format("tank spec '{}': expected box:L=..,B=..,H=.. or cylinder:R=..,H=..", text));
     const std::string kind(text.substr(0, colon));
     Tank t;
-    if (kind == "box" || kind == "rect" || kind == "rectangular") t.shape = TankShape::Box;
-    else if (kind == "cylinder" || kind == "cyl" || kind == "circular") t.shape = TankShape::Cylinder;
-    else throw InputError(fmt::format("tank spec '{}': unknown shape '{}' (box or cylinder)", text, kind));
+    if (kind == "box" || kind == "rect" || kind == "rectangular")
+      t.shape = TankShape::Box;
+    else if (kind == "cylinder" || kind == "cyl" || kind == "circular")
+      t.shape = TankShape::Cylinder;
+    else
+      throw InputError(fmt::format("tank spec '{}': unknown shape '{}' (box or cylinder)", text, kind));
 
     std::map<std::string, double> kv;
-    std::string_view rest = text.substr(colon + 1);
-    while (!rest.empty()) {
-      const auto comma = rest.find(',');
-      const std::string_view item = rest.substr(0, comma);
-      rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
-      const auto eq = item.find('=');
-      if (eq == std::string_view::npos)
-        throw InputError(fmt::format("tank spec '{}': '{}' is not KEY=VALUE", text, item));
-      const std::string key(item.substr(0, eq));
-      const std::string val(item.substr(eq + 1));
+    const std::string what = fmt::format("tank spec '{}'", text);
+    for (const auto& [key, val] : split_key_values(text.substr(colon + 1), what)) {
       char* end = nullptr;
       const double v = std::strtod(val.c_str(), &end);
       if (val.empty() || *end != '\0')
-        throw InputError(fmt::format("tank spec '{}': value of '{}' is not a number", text, key));
-      if (kv.count(key)) throw InputError(fmt::format("tank spec '{}': '{}' given twice", text, key));
+        throw InputError(fmt::format("{}: value of '{}' is not a number", what, key));
       kv[key] = v;
     }
     auto take = [&](const char* key, bool required, double& out) {
@@ -117,8 +113,8 @@ struct Tank {
       t.width = 2.0 * t.radius;
     }
     if (!kv.empty())
-      throw InputError(fmt::format("tank spec '{}': unknown key '{}' (box: L, B, H; cylinder: R or D, H)", text,
-                                   kv.begin()->first));
+      throw InputError(fmt::format("tank spec '{}': unknown key '{}' (box: L, B, H; cylinder: R or D, H)",
+                                   text, kv.begin()->first));
     t.validate();
     return t;
   }
