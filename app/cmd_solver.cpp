@@ -161,6 +161,9 @@ void add_solver_commands(CLI::App& app) {
   sub->add_option("--cfl", c.cfl, "Courant number")->capture_default_str();
   sub->add_option("--boundary-layers", c.boundary_layers, "dynamic boundary layers (1 .. ceil(2h/dx))")
       ->capture_default_str();
+  sub->add_option("--probe-inset", c.probe_inset,
+                  "wall probe lines this far inside the walls, m (0 = one smoothing length h)")
+      ->capture_default_str();
   sub->add_option("--initial-tilt", c.initial_tilt, "initial first-mode wall amplitude A, m (free decay)")
       ->capture_default_str();
   sub->add_option("--threads", c.threads, "threads (0 = all cores)")->capture_default_str();

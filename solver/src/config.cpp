@@ -115,6 +115,8 @@ void SimulationConfig::validate() const {
   for (double t : pressure_times)
     require(std::isfinite(t) && t >= 0.0 && t <= duration, "pressure_times",
             fmt::format("{} s is outside [0, duration = {} s]", t, duration));
+  require(std::isfinite(probe_inset) && probe_inset >= 0.0 && probe_inset < tank.half_extent_x(),
+          "probe_inset", "must be >= 0 m (0 = one smoothing length) and inside the tank");
   parse_kernel(kernel);
   require(finite_pos(coefh) && coefh >= 0.5 && coefh <= 3.0, "coefh", "must be in [0.5, 3]");
   require(finite_pos(coefsound), "coefsound", "must be positive");

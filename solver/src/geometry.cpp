@@ -23,7 +23,7 @@ TankModel tank_model(const SimulationConfig& c) {
     m.radius = c.tank.radius;
     m.half_x = m.half_y = m.radius;
   }
-  m.probe_x = m.half_x - h;
+  m.probe_x = m.half_x - (c.probe_inset > 0.0 ? c.probe_inset : h);
   return m;
 }
 

@@ -23,9 +23,9 @@ std::string probes_header(const SimulationConfig& c, const TankModel& m) {
       "# particle tank: inner half length x {} m, half width y {} m, roof {} m, still depth {} m\n", m.half_x,
       m.half_y, m.height, m.depth);
   o << fmt::format(
-      "# probe lines: x = +{0} m and x = -{0} m, y = 0 (one smoothing length h = {1} m inside the "
-      "walls normal to x; cylinder: theta = 0 and pi)\n",
-      m.probe_x, c.smoothing_length());
+      "# probe lines: x = +{0} m and x = -{0} m, y = 0 ({2} m inside the walls normal to x, h = {1} m; "
+      "cylinder: theta = 0 and pi)\n",
+      m.probe_x, c.smoothing_length(), m.half_x - m.probe_x);
   o << "# velocities and kinetic energy are relative to the tank (solved in the tank frame)\n";
   o << "# t_s: time s; ag_m_s2: ground acceleration m/s^2 along +x; eta_pos_m/eta_neg_m: free-surface "
        "elevation "
@@ -198,6 +198,7 @@ nlohmann::json config_json(const SimulationConfig& c) {
   j["dx_m"] = c.dx;
   j["duration_s"] = c.duration;
   j["start_s"] = c.start;
+  j["probe_inset_m"] = c.probe_inset;
   j["output_dt_s"] = c.output_dt;
   j["vtk_dt_s"] = c.vtk_dt;
   j["pressure_times_s"] = c.pressure_times;

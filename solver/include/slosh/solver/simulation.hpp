@@ -66,6 +66,10 @@ struct SimulationConfig {
   double vtk_dt = 0.0;      ///< VTK particle snapshot interval, s (0 = off)
   std::vector<double> pressure_times;  ///< wall pressure profiles written at these times, s
   double pressure_series_dt = 0.1;     ///< low-rate wall pressure time series interval, s (0 = off)
+  /// Distance of the wall probe lines inside the inner surface, m; 0 = one smoothing length h (solver.md 3).
+  /// With dynamic boundaries the liquid column next to a wall is nearly pinned, and a line at h reads the
+  /// wall elevation 25-40 % low (measured, 2D L/dx = 30 and 60); 2h is clear of it.
+  double probe_inset = 0.0;
 
   // --- formulation (solver.md section 1)
   std::string kernel =
