@@ -9,10 +9,15 @@ std::vector<Preset> builtin_presets() {
   return {
       {"quick",
        "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH (dx = 0.2 m, L/dx = 15) over "
-       "a 10 s strong-motion window",
+       "a 10 s strong-motion window, with delta-SPH 0.1 and alpha = 0.01 instead of the paper's alpha = 0.1 "
+       "(declared deviation, solver.md 1: at this dx the paper's settings let the 95 % cylinder jam against "
+       "the roof, roof force 6.6 MN, and leak through the bottom at t = 8.5-8.9 s under all three motions "
+       "tried; with delta-SPH the same Kobe case completes, roof force 0.66 MN)",
        {{"solver.dim", "3"},
         {"solver.dx", "0.2"},
         {"solver.window", "10.0"},
+        {"solver.alpha", "0.01"},
+        {"solver.delta", "0.1"},
         {"solver.window_start", "\"auto\""},
         {"solver.output_dt", "0.02"},
         {"solver.vtk_dt", "0.0"},

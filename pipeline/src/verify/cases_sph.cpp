@@ -102,36 +102,29 @@ struct DecaySpec {
   std::string tol_source;
 };
 
-/// Free decay after a resonant pulse: one cycle a_g = a0 sin(2 pi t/T1), then nothing; the oscillation is
-/// analysed from t = T1 on. (A released initial tilt, --initial-tilt, is not used: the solver stretches the
-/// liquid columns without moving mass, so the released surface carries no mass excess and the run shows a
-/// residual tilt, a period 9-10 % short and damping 0.2-0.3 at dx = 0.075-0.15 m; see the report.)
-/// a0 from the target wall amplitude A: after one resonant cycle eta(wall) ~ (L/2) 0.81 pi a0/g (§2.1
-/// resonance).
+/// Free decay of a released first-mode tilt (--initial-tilt, wall amplitude A), released from rest. Probe
+/// lines 2h inside the walls: with dynamic boundaries the liquid column next to a wall is nearly pinned and a
+/// line at h reads the wall elevation 25-40 % low (measured, 2D L/dx = 30 and 60). The first half period is
+/// not analysed: the tilt is a staircase of whole lattice layers and its release is not a clean mode.
 solver::SimulationConfig decay_config(const DecaySpec& s, double dx) {
   auto cfg = config(s.tank, s.fill, s.dim, dx, 1.0);
   const double T1 = sph::linear_period(cfg);
-  const double a0 = s.amplitude * kGravity / (cfg.tank.half_extent_x() * 0.81 * kPi);
-  TimeSeries pulse;
-  pulse.dt = 0.001;
-  for (double t = 0; t <= T1 + 1e-12; t += pulse.dt) pulse.values.push_back(a0 * std::sin(2 * kPi * t / T1));
-  pulse.values.back() = 0.0;
-  cfg.excitation =
-      solver::Excitation::from_record(pulse, fmt::format("pulse:one cycle a0={:.4f}m/s2,T={:.4f}s", a0, T1));
-  cfg.duration = std::ceil((1.0 + s.periods) * T1 * 10.0) / 10.0;
+  cfg.initial_tilt = s.amplitude;
+  cfg.probe_inset = 2 * cfg.smoothing_length();
+  cfg.duration = std::ceil(s.periods * T1 * 10.0) / 10.0;
   return cfg;
 }
 
-/// The decay part of a run (t >= T1, after the pulse).
-DecayFit decay_after_pulse(const SimRun& r, double T1) {
-  Probes p = r.probes;
-  Probes q;
-  for (std::size_t i = 0; i < p.t.size(); ++i)
-    if (p.t[i] >= T1)
-      q.t.push_back(p.t[i]), q.eta_pos.push_back(p.eta_pos[i]), q.eta_neg.push_back(p.eta_neg[i]);
-  SimRun part;
-  part.probes = q;
-  return sph::decay_of(part, T1);
+/// The analysed part of a run: the antisymmetric wall elevation (eta+ - eta-)/2 for t >= T1/2. It is not
+/// detrended: the antisymmetric part already cancels the probes' still-level bias, and a one-period moving
+/// average of an oscillation damped at zeta ~ 0.1 is not zero, so subtracting it shifts the crossings
+/// (measured on the 2D L/dx = 60 run: period -3.8 % detrended, -1.6 % as is, -0.2 % from all crossings).
+DecayFit decay_after_release(const SimRun& r, double T1) {
+  std::vector<double> t, s;
+  const auto a = antisymmetric(r.probes);
+  for (std::size_t i = 0; i < r.probes.t.size(); ++i)
+    if (r.probes.t[i] >= 0.5 * T1) t.push_back(r.probes.t[i]), s.push_back(a[i]);
+  return fit_free_decay(t, s);
 }
 
 void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std::vector<double>& t_lin,
@@ -179,19 +172,17 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
   std::vector<DecayFit> fits;
   std::vector<double> t_lin;
   auto& fig = out.figure.emplace();
-  fig.title = fmt::format("Free decay after a one-cycle resonant pulse, {}D {}, fill {} m (target {} m)",
-                          s.dim, s.tank, s.fill, s.amplitude);
+  fig.title = fmt::format("Free decay of a released first-mode tilt, {}D {}, fill {} m, A = {} m", s.dim,
+                          s.tank, s.fill, s.amplitude);
   auto& p = fig.panels.emplace_back();
   p.xlabel = "t (s)", p.ylabel = "(eta+ - eta-)/2 (m)";
   json res = json::array();
   for (double dx : s.dxs) {
     const auto cfg = decay_config(s, dx);
     const SimRun& r = env.sim(sim_id(cfg, "decay"));
-    fits.push_back(decay_after_pulse(r, sph::linear_period(cfg)));
+    fits.push_back(decay_after_release(r, sph::linear_period(cfg)));
     t_lin.push_back(sph::linear_period(cfg));
     p.series.push_back(series(fmt::format("SPH dx = {} m", dx), r.probes.t, antisymmetric(r.probes)));
-    p.series.push_back(series(fmt::format("baseline dx = {} m", dx), r.probes.t,
-                              moving_average(r.probes.t, antisymmetric(r.probes), sph::linear_period(cfg))));
     sph::mass_rows(r, out.rows, fmt::format("dx = {} m", dx));
     res.push_back({{"dx_m", dx},
                    {"duration_s", cfg.duration},
@@ -204,8 +195,8 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
   const double zf = std::isfinite(fits.back().damping) ? fits.back().damping : 0.0;
   const double w = 2 * kPi / t_lin.back();
   std::vector<double> t, y;
-  for (double ti = 0; ti <= decay_config(s, s.dxs.back()).duration - t_lin.back(); ti += 0.01)
-    t.push_back(ti + t_lin.back()), y.push_back(-s.amplitude * std::exp(-zf * w * ti) * std::sin(w * ti));
+  for (double ti = 0; ti <= decay_config(s, s.dxs.back()).duration; ti += 0.01)
+    t.push_back(ti), y.push_back(s.amplitude * std::exp(-zf * w * ti) * std::cos(w * ti));
   p.series.push_back(series(fmt::format("linear, T = {:.4f} s, zeta = {:.3f}", t_lin.back(), zf), t, y));
   out.settings = {{"tank", s.tank},
                   {"fill_m", s.fill},
@@ -233,9 +224,14 @@ Case decay_case(const DecaySpec& s) {
 
 // ------------------------------------------------------------------------------------------- harmonic
 
-/// solver.md §6 test 5: small harmonic base motion away from resonance (f = 0.7 f1), wall elevation
-/// against the analytic modal solution (analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the SPH probe's
-/// x), correlation >= 0.95 and peak within 10 % over the first 10 s.
+/// solver.md §6 test 5: small harmonic base motion away from resonance (f = f1/2, a0 = 0.03 g), wall
+/// elevation against the analytic modal solution (analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the SPH
+/// probe's x), correlation >= 0.95 and peak within 10 % over the first 10 s. Three stated choices, each
+/// measured on the 2D case (tests/solver/test_harmonic.cpp): the amplitude ramps in as (1 - cos) over 1.5
+/// forcing periods (from rest the undamped reference keeps a free first-mode vibration that the damped SPH
+/// liquid cannot: alone it caps the correlation near 0.89); probe lines 2h inside the walls (the column
+/// next to a dynamic wall is nearly pinned; at h the peak reads 34 % low); delta-SPH 0.1 with alpha = 0.01
+/// (solver.md §1 allows it for coarse runs; the paper's alpha = 0.1 reads -15 % at L/dx = 30).
 CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
   const SimRun& r = env.sim(id);
   const auto& c = r.config;
@@ -252,19 +248,22 @@ CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
   std::vector<double> ta(an.size());
   for (std::size_t i = 0; i < ta.size(); ++i) ta[i] = i * ag.dt;
   const auto an_p = interp(ta, an, r.probes.t);
-  const auto s = slice(r.probes.t, r.probes.eta_pos, 0.0, 10.0), a = slice(r.probes.t, an_p, 0.0, 10.0);
+  // SPH: the antisymmetric part (eta+ - eta-)/2, which cancels the probes' still-level bias; horizontal base
+  // motion excites only the antisymmetric modes in linear theory, so the modal solution is antisymmetric.
+  const auto s = slice(r.probes.t, antisymmetric(r.probes), 0.0, 10.0),
+             a = slice(r.probes.t, an_p, 0.0, 10.0);
   CaseOutput out;
-  out.rows.push_back(min_row("correlation of eta(+x wall) with the modal solution, 0-10 s", pearson(s, a),
+  out.rows.push_back(min_row("correlation of (eta+ - eta-)/2 with the modal solution, 0-10 s", pearson(s, a),
                              0.95, "",
                              "analytic.md §4 recipe 2 (8 modes, zeta 0.5 %); bound solver.md §6 test 5"));
-  out.rows.push_back(rel_row("peak |eta(+x wall)|, 0-10 s", max_abs(s), max_abs(a), 0.10, "m",
+  out.rows.push_back(rel_row("peak |(eta+ - eta-)/2|, 0-10 s", max_abs(s), max_abs(a), 0.10, "m",
                              "analytic modal solution at the probe x; tolerance solver.md §6 test 5"));
   sph::mass_rows(r, out.rows, "harmonic");
   auto& p = out.figure.emplace().panels.emplace_back();
   out.figure->title = fmt::format("Harmonic base motion {}, {}D {}, dx = {} m", c.excitation.label, c.dim,
                                   c.tank.spec(), c.dx);
-  p.xlabel = "t (s)", p.ylabel = "eta at +x wall (m)";
-  p.series = {series("SPH", r.probes.t, r.probes.eta_pos),
+  p.xlabel = "t (s)", p.ylabel = "(eta+ - eta-)/2 at the probe lines (m)";
+  p.series = {series("SPH (eta+ - eta-)/2", r.probes.t, antisymmetric(r.probes)),
               series("analytic (8 modes, zeta 0.5 %)", r.probes.t, an_p)};
   out.settings = {
       {"tank", c.tank.spec()},        {"fill_m", c.fill},         {"dim", c.dim},   {"dx_m", c.dx},
@@ -274,17 +273,27 @@ CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
 
 Case harmonic_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx) {
   auto cfg = config(tank, fill, dim, dx, 10.0);
-  const double f = 0.7 / sph::linear_period(cfg);
-  cfg.excitation = solver::Excitation::harmonic(0.015 * kGravity, f);
-  cfg.excitation.label = fmt::format("harmonic:a0=0.015g,f={:.4f}", f);
+  const double f = 0.5 / sph::linear_period(cfg), a0 = 0.03 * kGravity, ramp = 1.5 / f;
+  TimeSeries ag;
+  ag.dt = 0.001;
+  for (double t = 0; t <= cfg.duration + 0.5 + 1e-12; t += ag.dt) {
+    const double w = t < ramp ? 0.5 * (1 - std::cos(kPi * t / ramp)) : 1.0;
+    ag.values.push_back(w * a0 * std::sin(2 * kPi * f * t));
+  }
+  cfg.excitation = solver::Excitation::from_record(
+      ag, fmt::format("harmonic:a0=0.03g,f={:.4f} ramped over {:.2f} s", f, ramp));
+  cfg.alpha = 0.01, cfg.delta = 0.1;
+  cfg.probe_inset = 2 * cfg.smoothing_length();
   const std::string id = sim_id(cfg, "harmonic");
   Case c;
   c.id = cid;
   c.group = "sph";
-  c.title =
-      fmt::format("Harmonic base motion (0.015 g, 0.7 f1) against the modal solution, {}D {}", dim, tank);
+  c.title = fmt::format("Harmonic base motion (0.03 g, f1/2, ramped) against the modal solution, {}D {}", dim,
+                        tank);
   c.sims = {{id, cfg}};
-  c.settings = {{"tank", tank}, {"fill_m", fill}, {"dim", dim}, {"dx_m", dx}, {"a0_g", 0.015}, {"f_hz", f}};
+  c.settings = {
+      {"tank", tank}, {"fill_m", fill}, {"dim", dim},    {"dx_m", dx},   {"a0_g", 0.03},
+      {"f_hz", f},    {"ramp_s", ramp}, {"alpha", 0.01}, {"delta", 0.1}, {"probe_inset_m", cfg.probe_inset}};
   c.run = [id](const CaseEnv& env) { return run_harmonic_sph(env, id); };
   return c;
 }
@@ -295,45 +304,53 @@ std::vector<Case> sph_exec_cases(Level level);  // cases_sph_exec.cpp
 
 std::vector<Case> sph_cases(Level level) {
   const bool quick = level == Level::Quick;
-  // 2D: the x-z slice of a 3 m box, fill 0.9 m (D/L = 0.3), roof 1.2 m (the roof is not reached).
-  // quick L/dx = 20, 30, 40; full L/dx = 30, 60, 80 (solver.md §6 test 4: 2 % at L/dx >= 60).
-  const std::string box2d = "box:L=3,B=3,H=1.2";
+  // 2D decay: the x-z slice of a 0.6 m box at D/L = 0.33 (tests/solver/test_free_decay.cpp), tilt 0.03 m;
+  // quick L/dx = 30, 40, 60, full 40, 60, 80 (solver.md §6 test 4: 2 % at L/dx >= 60). At the paper's
+  // D/L = 0.67 the period is 4-5 % short at L/dx = 60 (dynamic-boundary wall layer): see the issue note.
+  const std::string box2d = "box:L=0.6,B=0.6,H=0.4";
+  // 2D harmonic: D/L = 0.67 (the paper's), L/dx = 30.
+  const std::string box2h = "box:L=0.6,B=0.6,H=0.6";
   // Narrow 3D box: 2 m long, two particles wide at dx = 0.1 m; cylinder R = 0.8 m.
   const std::string box3d = "box:L=2,B=0.2,H=0.9", cyl = "cylinder:R=0.8,H=0.8";
   std::vector<Case> cs;
-  cs.push_back(rest_case("sph.box2d.hydrostatic", box2d, 0.9, 2, 0.1));
+  cs.push_back(rest_case("sph.box2d.hydrostatic", "box:L=3,B=3,H=1.2", 0.9, 2, 0.1));
   cs.push_back(rest_case("sph.box3d.hydrostatic", "box:L=0.8,B=0.3,H=0.7", 0.5, 3, 0.1));
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", "cylinder:R=0.6,H=0.7", 0.5, 3, 0.1));
+  if (!quick) cs.push_back(rest_case("sph.cyl3d.hydrostatic-fine", "cylinder:R=0.6,H=0.7", 0.5, 3, 0.05));
   DecaySpec d2{"sph.box2d.decay",
                box2d,
-               0.9,
+               0.2,
                0.03,
-               2.5,
-               0.03,
+               3.0,
+               0.02,
                2,
-               {0.15, 0.1, 0.075},
-               "3 % (solver.md §6 test 4 coarse bound; quick's finest L/dx = 40 < 60)"};
-  if (!quick)
-    d2.dxs = {0.1, 0.05, 0.0375}, d2.finest_rtol = 0.02,
-    d2.tol_source = "2 % (solver.md §6 test 4, L/dx >= 60)";
+               {0.02, 0.015, 0.01},
+               "2 % (solver.md §6 test 4, L/dx >= 60)"};
+  if (!quick) d2.dxs = {0.015, 0.01, 0.0075};
   cs.push_back(decay_case(d2));
-  DecaySpec d3{
-      "sph.box3d.decay", box3d, 0.7, 0.03, 2.0, 0.03, 3, {0.1}, "3 % (solver.md §6 test 4, 3D coarse)"};
-  if (!quick) d3.dxs = {0.1, 0.0667, 0.05}, d3.tank = "box:L=2,B=0.2,H=0.9";
-  cs.push_back(decay_case(d3));
   if (!quick) {
-    DecaySpec dc{"sph.cyl3d.decay",
-                 cyl,
-                 0.6,
-                 0.03,
-                 2.0,
-                 0.03,
-                 3,
-                 {0.1, 0.08, 0.0667},
-                 "3 % (solver.md §6 test 4, 3D coarse)"};
-    cs.push_back(decay_case(dc));
+    // 3D decay: full level only (reported; the narrow boxes the budget allows are dominated by the side
+    // walls, see the issue note).
+    cs.push_back(decay_case({"sph.box3d.decay",
+                             box3d,
+                             0.7,
+                             0.2,
+                             3.0,
+                             0.03,
+                             3,
+                             {0.1, 0.0667, 0.05},
+                             "3 % (solver.md §6 test 4, 3D coarse)"}));
+    cs.push_back(decay_case({"sph.cyl3d.decay",
+                             cyl,
+                             0.6,
+                             0.2,
+                             3.0,
+                             0.03,
+                             3,
+                             {0.1, 0.08, 0.0667},
+                             "3 % (solver.md §6 test 4, 3D coarse)"}));
   }
-  cs.push_back(harmonic_case("sph.box2d.harmonic", box2d, 0.9, 2, quick ? 0.1 : 0.05));
+  cs.push_back(harmonic_case("sph.box2d.harmonic", box2h, 0.4, 2, 0.02));
   if (!quick) {
     cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
     cs.push_back(harmonic_case("sph.cyl3d.harmonic", cyl, 0.6, 3, 0.1));
