@@ -37,11 +37,11 @@ inline std::string where(const std::string& file, std::size_t line, const std::s
 }  // namespace slosh
 
 // Invariant check (kept in release builds: cheap, and silent corruption is worse than a stop).
-#define SLOSH_CHECK(cond, msg)                                                                  \
-  do {                                                                                          \
-    if (!(cond)) {                                                                              \
-      std::fprintf(stderr, "slosh: internal check failed at %s:%d: %s (%s)\n", __FILE__, __LINE__, \
-                   #cond, msg);                                                                 \
-      std::abort();                                                                             \
-    }                                                                                           \
+#define SLOSH_CHECK(cond, msg)                                                                            \
+  do {                                                                                                    \
+    if (!(cond)) {                                                                                        \
+      std::fprintf(stderr, "slosh: internal check failed at %s:%d: %s (%s)\n", __FILE__, __LINE__, #cond, \
+                   msg);                                                                                  \
+      std::abort();                                                                                       \
+    }                                                                                                     \
   } while (0)

@@ -2,8 +2,8 @@
 // File helpers: read a text file into lines (LF, CRLF and CR CR LF all accepted), and write a file
 // atomically (temporary name in the same folder, then rename) so a failure never leaves a
 // half-written output in place of a good one.
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -46,8 +46,8 @@ inline std::vector<std::string> read_lines(const std::filesystem::path& path) {
 }
 
 /// Writes via `writer(ostream&)` to PATH.tmp.<pid> then renames over PATH.
-inline void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer,
-                              bool binary = false) {
+inline void write_file_atomic(const std::filesystem::path& path,
+                              const std::function<void(std::ostream&)>& writer, bool binary = false) {
   namespace fs = std::filesystem;
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   const fs::path tmp = path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));

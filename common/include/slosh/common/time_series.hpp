@@ -9,10 +9,10 @@
 namespace slosh {
 
 struct TimeSeries {
-  double dt = 0.0;              ///< sample interval, s
-  double t0 = 0.0;              ///< time of the first sample, s
-  std::vector<double> values;   ///< samples
-  std::string units = "m/s2";   ///< units of `values`
+  double dt = 0.0;             ///< sample interval, s
+  double t0 = 0.0;             ///< time of the first sample, s
+  std::vector<double> values;  ///< samples
+  std::string units = "m/s2";  ///< units of `values`
 
   std::size_t size() const { return values.size(); }
   double duration() const { return values.empty() ? 0.0 : dt * static_cast<double>(values.size() - 1); }

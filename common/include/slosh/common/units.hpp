@@ -18,9 +18,12 @@ enum class AccelUnit { G, MPerS2, CmPerS2 };
 
 inline std::string_view to_string(AccelUnit u) {
   switch (u) {
-    case AccelUnit::G: return "g";
-    case AccelUnit::MPerS2: return "m/s2";
-    case AccelUnit::CmPerS2: return "cm/s2";
+    case AccelUnit::G:
+      return "g";
+    case AccelUnit::MPerS2:
+      return "m/s2";
+    case AccelUnit::CmPerS2:
+      return "cm/s2";
   }
   return "?";
 }
@@ -28,9 +31,12 @@ inline std::string_view to_string(AccelUnit u) {
 /// Factor converting a value in `u` to m/s^2.
 inline double to_si_factor(AccelUnit u) {
   switch (u) {
-    case AccelUnit::G: return kGravity;
-    case AccelUnit::MPerS2: return 1.0;
-    case AccelUnit::CmPerS2: return 0.01;
+    case AccelUnit::G:
+      return kGravity;
+    case AccelUnit::MPerS2:
+      return 1.0;
+    case AccelUnit::CmPerS2:
+      return 0.01;
   }
   return 1.0;
 }
