@@ -328,18 +328,13 @@ std::vector<Case> sph_cases(Level level) {
                "2 % (solver.md §6 test 4, L/dx >= 60)"};
   if (!quick) d2.dxs = {0.015, 0.01, 0.0075};
   cs.push_back(decay_case(d2));
-  if (!quick) {
-    // 3D decay: full level only (reported; the narrow boxes the budget allows are dominated by the side
-    // walls, see the issue note).
-    cs.push_back(decay_case({"sph.box3d.decay",
-                             box3d,
-                             0.7,
-                             0.2,
-                             3.0,
-                             0.03,
-                             3,
-                             {0.1, 0.0667, 0.05},
-                             "3 % (solver.md §6 test 4, 3D coarse)"}));
+  // 3D decay: narrow boxes and a small cylinder (the budget); quick runs the coarsest box only. Reported
+  // against the 3D coarse bound; they fail at present (see the issue note).
+  DecaySpec d3{
+      "sph.box3d.decay", box3d, 0.7, 0.2, 3.0, 0.03, 3, {0.1}, "3 % (solver.md §6 test 4, 3D coarse)"};
+  if (!quick) d3.dxs = {0.1, 0.0667, 0.05};
+  cs.push_back(decay_case(d3));
+  if (!quick)
     cs.push_back(decay_case({"sph.cyl3d.decay",
                              cyl,
                              0.6,
@@ -349,7 +344,6 @@ std::vector<Case> sph_cases(Level level) {
                              3,
                              {0.1, 0.08, 0.0667},
                              "3 % (solver.md §6 test 4, 3D coarse)"}));
-  }
   cs.push_back(harmonic_case("sph.box2d.harmonic", box2h, 0.4, 2, 0.02));
   if (!quick) {
     cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
