@@ -155,11 +155,17 @@ void add_solver_commands(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--xsph", c.xsph, "XSPH epsilon (0 = off)")->capture_default_str();
   sub->add_option("--integrator", c.integrator, "predictor-corrector | symplectic")->capture_default_str();
+  sub->add_option("--tensile", c.tensile,
+                  "tensile correction (Monaghan 2000): auto (on with cubic-spline) | on | off")
+      ->capture_default_str();
   sub->add_option("--precision", c.precision,
                   "pair arithmetic: single (float, positions stay double) | double")
       ->capture_default_str();
   sub->add_option("--cfl", c.cfl, "Courant number")->capture_default_str();
   sub->add_option("--boundary-layers", c.boundary_layers, "dynamic boundary layers (1 .. ceil(2h/dx))")
+      ->capture_default_str();
+  sub->add_option("--cylinder-liquid", c.cylinder_liquid,
+                  "cylinder liquid placement: rings (conforming to the ring walls) | cartesian (paper)")
       ->capture_default_str();
   sub->add_option("--probe-inset", c.probe_inset,
                   "wall probe lines this far inside the walls, m (0 = one smoothing length h)")

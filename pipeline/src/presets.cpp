@@ -18,6 +18,9 @@ std::vector<Preset> builtin_presets() {
         {"solver.window", "10.0"},
         {"solver.alpha", "0.01"},
         {"solver.delta", "0.1"},
+        // The damping check's tilt must be whole lattice layers: 2 dx (the 0.05 m default is below dx/2 and
+        // placed no tilt at all).
+        {"periods.free_decay_amplitude", "0.4"},
         {"solver.window_start", "\"auto\""},
         {"solver.output_dt", "0.02"},
         {"solver.vtk_dt", "0.0"},

@@ -95,8 +95,9 @@ void preset_section(std::ostream& o, const Context& c, const Study& st, const st
     const auto& u = c.upstream(id);
     o << fmt::format(
         "<p><b>Measured numerical damping</b> ({}): free decay of a {} m first-mode tilt over {} s with "
-        "these settings: period {} s, damping ratio {} of critical by logarithmic decrement of successive "
-        "+x-wall maxima (water: 0.005; the analytic model uses {}).</p>\n",
+        "these settings: period {} s, damping ratio {} of critical (least-squares log decrement of the "
+        "half-cycle peaks of the antisymmetric wall elevation from T1/2 on; water: 0.005; the analytic model "
+        "uses {}).</p>\n",
         html_escape(id), u.value("amplitude_m", 0.0), u.value("duration_s", 0.0),
         u.contains("period_s") ? num(u["period_s"].get<double>(), 4) : "—",
         u.contains("damping_ratio") ? num(u["damping_ratio"].get<double>(), 4) : "—", st.analytic.damping);

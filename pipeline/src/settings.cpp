@@ -146,6 +146,7 @@ std::vector<Field> make_fields() {
       field("solver.integrator", &S::solver, &SolverSettings::integrator),
       field("solver.cfl", &S::solver, &SolverSettings::cfl),
       field("solver.boundary_layers", &S::solver, &SolverSettings::boundary_layers),
+      field("solver.cylinder_liquid", &S::solver, &SolverSettings::cylinder_liquid),
       field("solver.output_dt", &S::solver, &SolverSettings::output_dt),
       field("solver.vtk_dt", &S::solver, &SolverSettings::vtk_dt),
       field("solver.pressure_times", &S::solver, &SolverSettings::pressure_times),

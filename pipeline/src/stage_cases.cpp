@@ -11,6 +11,7 @@
 #include "slosh/solver/simulation.hpp"
 #include "slosh/spectra/record.hpp"
 #include "stages.hpp"
+#include "verify/internal.hpp"
 
 namespace slosh::pipeline::detail {
 namespace fs = std::filesystem;
@@ -65,6 +66,7 @@ solver::SimulationConfig base_config(const Tank& tank, double fill, const Solver
   c.integrator = s.integrator;
   c.cfl = s.cfl;
   c.boundary_layers = s.boundary_layers;
+  c.cylinder_liquid = s.cylinder_liquid;
   c.output_dt = s.output_dt;
   c.vtk_dt = s.vtk_dt;
   c.checkpoint_minutes = s.checkpoint_minutes;
@@ -199,22 +201,19 @@ json run_compare(Context& c, const CaseId& k) {
           {"window_s", t.empty() ? 0.0 : t.back()}};
 }
 
-/// Period (mean of upward zero-crossing intervals) and damping (log decrement of successive maxima).
-json free_decay_measure(const std::vector<double>& t, const std::vector<double>& eta) {
-  std::vector<double> up, peaks;
-  for (std::size_t i = 1; i < eta.size(); ++i)
-    if (eta[i - 1] < 0 && eta[i] >= 0)
-      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-eta[i - 1]) / (eta[i] - eta[i - 1]));
-  for (std::size_t i = 1; i + 1 < eta.size(); ++i)
-    if (eta[i] > 0 && eta[i] >= eta[i - 1] && eta[i] > eta[i + 1]) peaks.push_back(eta[i]);
-  json out = {{"crossings", up.size()}, {"peaks", peaks.size()}};
-  if (up.size() >= 2) out["period_s"] = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
-  if (peaks.size() >= 2 && peaks.back() > 0) {
-    // Logarithmic decrement delta = ln(x_0 / x_n) / n; zeta = delta / sqrt(4 pi^2 + delta^2) (Chopra,
-    // eq. 2.2.3).
-    const double d = std::log(peaks.front() / peaks.back()) / static_cast<double>(peaks.size() - 1);
-    out["damping_ratio"] = d / std::sqrt(4 * kPi * kPi + d * d);
-  }
+/// Period and damping of a released tilt, with the verification harness's fit (verify/analysis.cpp) on the
+/// antisymmetric wall elevation (eta+ - eta-)/2 from T1/2 on: the antisymmetric part cancels the probes'
+/// common still-level offset, which would bias a log decrement of the peaks, and the first half period is the
+/// release of a staircase tilt, not a clean mode.
+json free_decay_measure(const std::vector<double>& t, const std::vector<double>& pos,
+                        const std::vector<double>& neg, double T1) {
+  std::vector<double> ts, ys;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 0.5 * T1) ts.push_back(t[i]), ys.push_back(0.5 * (pos[i] - neg[i]));
+  const auto fit = verify::fit_free_decay(ts, ys);
+  json out = {{"crossings", fit.crossings.size()}, {"peaks", fit.peak_a.size()}};
+  if (std::isfinite(fit.period)) out["period_s"] = fit.period;
+  if (std::isfinite(fit.damping)) out["damping_ratio"] = fit.damping;
   return out;
 }
 
@@ -226,7 +225,8 @@ json run_free_decay(Context& c, const Study& st, const std::string& tank, double
   const std::string dir = "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill);
   run_solver(c, cfg, dir);
   const auto sp = read_csv(c.out_dir() / (dir + "/probes.csv"));
-  json m = free_decay_measure(sp.col("t_s"), sp.col("eta_pos_m"));
+  const double T1 = analytic::sloshing_modes(cfg.tank, fill, 1).at(0).period;
+  json m = free_decay_measure(sp.col("t_s"), sp.col("eta_pos_m"), sp.col("eta_neg_m"), T1);
   m["files"] = {dir + "/probes.csv"};
   m["tank"] = tank;
   m["fill_m"] = fill;

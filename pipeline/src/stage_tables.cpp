@@ -116,7 +116,8 @@ json table2(Context& c, const Study& st, const std::vector<std::string>& fd_ids)
   md << "# Table 2 - fundamental sloshing period (s)\n\nAnalytic: exact linear potential flow (analytic.md "
         "section 2).";
   if (!fd_ids.empty())
-    md << " SPH: free decay of a first-mode tilt (mean zero-crossing period, +x wall probe).";
+    md << " SPH: free decay of a first-mode tilt (zero-crossing fit of the antisymmetric wall elevation "
+          "(eta+ - eta-)/2 from T1/2 on).";
   md << "\n\n| fill |";
   for (const auto& t : st.tanks) md << fmt::format(" {0} analytic | {0} SPH | {0} paper |", t.label);
   md << "\n|---|";

@@ -135,6 +135,8 @@ void SimulationConfig::validate() const {
   require(tensile == "auto" || tensile == "on" || tensile == "off", "tensile", "must be auto, on or off");
   require(integrator == "predictor-corrector" || integrator == "symplectic", "integrator",
           "must be 'predictor-corrector' or 'symplectic'");
+  require(cylinder_liquid == "rings" || cylinder_liquid == "cartesian", "cylinder_liquid",
+          "must be 'rings' or 'cartesian'");
   require(precision == "single" || precision == "double", "precision", "must be 'single' or 'double'");
   require(finite_pos(cfl) && cfl <= 1.0, "cfl", "must be in (0, 1]");
   require(finite_pos(first_dt), "first_dt", "must be positive, s");

@@ -1,7 +1,9 @@
 #pragma once
 // Particle placement (solver.md section 2): one lattice of spacing dx for the liquid, boundary particles
-// outside the inner surface in n_layers layers; cylinder walls on smooth rings. The inner surface lies half
-// way between the outermost liquid layer and the innermost boundary layer.
+// outside the inner surface in n_layers layers; cylinder walls on smooth rings, and by default the cylinder's
+// liquid on rings too (a Cartesian disc cannot conform to them). The inner surface lies half way between the
+// outermost liquid layer and the innermost boundary layer.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -73,11 +75,22 @@ void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& flui
           boundary(std::array<double, 3>{x, y, zc(k)}, type);
         }
   } else {
-    // Cylinder: lattice points (i + 1/2) dx in plan; liquid at r <= R - dx/2 (the paper's Cartesian
-    // arrangement); bottom and roof discs on the lattice out to R + n_layers dx; walls on rings.
+    // Cylinder: bottom and roof discs on the lattice out to R + n_layers dx; walls on rings at
+    // R + (layer + 1/2) dx; the liquid on rings at (q + 1/2) dx (conforming) or on the lattice points with
+    // r <= R - dx/2 (the paper's Cartesian arrangement).
     const double R = m.radius;
     const int n = static_cast<int>(std::ceil((R + nl * dx) / dx)) + 1;
     const double r_liquid = R - 0.5 * dx, r_disc = R + nl * dx;
+    const bool rings = c.cylinder_liquid == "rings";
+    const int n_rings = static_cast<int>(std::lround(R / dx));
+    // Rings of one layer at radii rr, about dx apart; alternate rings rotated by half a spacing.
+    auto ring = [&](double rr, int parity, auto&& emit) {
+      const int count = std::max(1, static_cast<int>(std::lround(2.0 * kPi * rr / dx)));
+      for (int q = 0; q < count; ++q) {
+        const double th = 2.0 * kPi * (q + 0.5 * parity) / count;
+        emit(rr * std::cos(th), rr * std::sin(th));
+      }
+    };
     for (int k = -nl; k < m.nz_tank + nl; ++k) {
       const bool disc = k < 0 || k >= m.nz_tank;
       for (int j = -n; j < n; ++j)
@@ -85,20 +98,19 @@ void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& flui
           const double x = (i + 0.5) * dx, y = (j + 0.5) * dx, r = std::hypot(x, y);
           if (disc && r <= r_disc)
             boundary(std::array<double, 3>{x, y, zc(k)}, k < 0 ? kBottom : kRoof);
-          else if (!disc && r <= r_liquid && wet(x, y, k))
+          else if (!disc && !rings && r <= r_liquid && wet(x, y, k))
             fluid(std::array<double, 3>{x, y, zc(k)});
         }
       if (disc) continue;
-      for (int layer = 0; layer < nl; ++layer) {
-        const double rr = R + (layer + 0.5) * dx;
-        const int count = static_cast<int>(std::lround(2.0 * kPi * rr / dx));
-        // Alternate layers are rotated by half a spacing so the two rings interlock.
-        const double offset = (layer % 2) * 0.5;
-        for (int q = 0; q < count; ++q) {
-          const double th = 2.0 * kPi * (q + offset) / count;
-          boundary(std::array<double, 3>{rr * std::cos(th), rr * std::sin(th), zc(k)}, kWall);
-        }
-      }
+      if (rings)
+        for (int q = 0; q < n_rings; ++q)
+          ring((q + 0.5) * R / n_rings, q % 2, [&](double x, double y) {
+            if (wet(x, y, k)) fluid(std::array<double, 3>{x, y, zc(k)});
+          });
+      for (int layer = 0; layer < nl; ++layer)
+        ring(R + (layer + 0.5) * dx, (rings ? n_rings + layer : layer) % 2, [&](double x, double y) {
+          boundary(std::array<double, 3>{x, y, zc(k)}, kWall);
+        });
     }
   }
 }

@@ -224,6 +224,7 @@ nlohmann::json config_json(const SimulationConfig& c) {
   j["cfl"] = c.cfl;
   j["first_dt_s"] = c.first_dt;
   j["boundary_layers"] = c.boundary_layers;
+  j["cylinder_liquid"] = c.cylinder_liquid;
   j["threads"] = c.threads;
   j["out_dir"] = c.out_dir.string();
   j["resume"] = c.resume;

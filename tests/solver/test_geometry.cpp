@@ -53,11 +53,41 @@ TEST_CASE("geometry: cylinder walls are smooth rings at R + (k + 1/2) dx, bounda
     }
     CHECK(walls > 0);
     CHECK(on_rings == walls);
-    // No liquid particle lies outside r <= R - dx/2 (the paper's Cartesian liquid).
-    double rmax = 0;
-    for (std::size_t i = 0; i < s.f.n; ++i) rmax = std::max(rmax, std::hypot(s.f.x[0][i], s.f.x[1][i]));
-    CHECK(rmax <= 0.5 - 0.5 * c.dx + 1e-12);
   }
+}
+
+// The default liquid lies on rings at (q + 1/2) R / n: at every angle the outermost liquid is dx/2 inside the
+// inner surface (one dx from the first wall ring), as on the box's flat walls.
+TEST_CASE("geometry: cylinder liquid on rings conforms to the wall; 'cartesian' keeps the paper's lattice") {
+  SimulationConfig c;
+  c.tank = slosh::Tank::parse("cylinder:R=0.5,H=0.6");
+  c.fill = 0.3;
+  c.dx = 0.05;
+  const double R = 0.5;
+  detail::Sim<3> rings(c);
+  std::size_t per_layer = 0, outer = 0;
+  for (std::size_t i = 0; i < rings.f.n; ++i) {
+    const double r = std::hypot(rings.f.x[0][i], rings.f.x[1][i]);
+    // Every particle lies on a ring radius (q + 1/2) dx (R / dx = 10 here).
+    const double q = r / c.dx - 0.5;
+    CHECK(std::abs(q - std::round(q)) < 1e-9);
+    if (rings.f.x[2][i] < c.dx) ++per_layer;
+    if (std::abs(r - (R - 0.5 * c.dx)) < 1e-9) ++outer;
+  }
+  // Liquid area per layer N dx^2 = pi R^2 within 1 % (integer ring counts round each ring by < 1/2).
+  CHECK(std::abs(per_layer * c.dx * c.dx / (slosh::kPi * R * R) - 1.0) < 0.01);
+  // The outermost ring is complete: round(2 pi (R - dx/2) / dx) = 60 particles per layer, 6 layers.
+  CHECK(outer == 60 * 6);
+
+  c.cylinder_liquid = "cartesian";
+  detail::Sim<3> cart(c);
+  double rmax = 0;
+  for (std::size_t i = 0; i < cart.f.n; ++i)
+    rmax = std::max(rmax, std::hypot(cart.f.x[0][i], cart.f.x[1][i]));
+  CHECK(rmax <= R - 0.5 * c.dx + 1e-12);
+  CHECK(rmax < R - 0.5 * c.dx - 0.01);  // the lattice cannot reach the circle everywhere: gaps of 1-2 dx
+  c.cylinder_liquid = "polar";
+  CHECK_THROWS_WITH_AS(c.validate(), doctest::Contains("cylinder_liquid"), slosh::InputError);
 }
 
 TEST_CASE("geometry: hydrostatic initial density and the first-mode tilt") {

@@ -185,12 +185,17 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
              f = v::catalogue(v::Level::Full, "/nonexistent");
   CHECK(q.size() >= 15);
   CHECK(f.size() > q.size());
-  for (const char* id : {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.decay",
-                         "sph.box2d.threads", "sph.box2d.resume", "kobe.box2d"}) {
+  auto has = [](const std::vector<v::Case>& cs, const char* id) {
     bool found = false;
-    for (const auto& c : q) found = found || c.id == id;
-    CHECK_MESSAGE(found, id);
-  }
+    for (const auto& c : cs) found = found || c.id == id;
+    return found;
+  };
+  for (const char* id : {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.hydrostatic",
+                         "sph.cyl3d.hydrostatic", "sph.box2d.threads", "sph.box2d.resume", "kobe.box2d"})
+    CHECK_MESSAGE(has(q, id), id);
+  // 3D free decay and the cubic-spline rest case: full only (quick's budget; see cases_sph.cpp).
+  for (const char* id : {"sph.box3d.decay", "sph.cyl3d.decay", "sph.box3d.hydrostatic-cubic"})
+    CHECK_MESSAGE(has(f, id), id);
 }
 
 TEST_CASE("free-decay analysis recovers the period and damping of a damped cosine") {

@@ -95,6 +95,11 @@ struct SimulationConfig {
   double cfl = 0.2;          ///< Courant number of the variable time step
   double first_dt = 5.0e-5;  ///< first time step, s
   int boundary_layers = 2;   ///< dynamic boundary layers (Crespo et al. 2007); 1 .. ceil(2h/dx)
+  /// Cylinder liquid placement (solver.md 2): "rings" (concentric rings at (k + 1/2) dx, conforming to the
+  /// ring walls) | "cartesian" (the paper's lattice, r <= R - dx/2). The Cartesian disc leaves gaps of 1 to
+  /// 2 dx against the smooth wall that drive a spurious circulation at rest (measured: 5 dx displacement,
+  /// 19 mm surface error after 2 s at dx 0.05 m); the rings relax by 0.5 dx.
+  std::string cylinder_liquid = "rings";
 
   // --- execution and output
   int threads = 0;  ///< 0 = all cores
