@@ -77,8 +77,8 @@ void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& flui
   } else {
     // Cylinder: bottom and roof discs on the lattice out to R + n_layers dx; walls on rings at
     // R + (layer + 1/2) dx; the liquid on rings at (q + 1/2) R/n, n = round(R/dx), the outermost dx/2 inside
-    // the wall at every angle (conforming), or on the lattice points with r <= R - dx/2 (the paper's Cartesian
-    // arrangement, 1-2 dx gaps against the rings).
+    // the wall at every angle (conforming), or on the lattice points with r <= R - dx/2 (the paper's
+    // Cartesian arrangement, 1-2 dx gaps against the rings).
     const double R = m.radius;
     const int n = static_cast<int>(std::ceil((R + nl * dx) / dx)) + 1;
     const double r_liquid = R - 0.5 * dx, r_disc = R + nl * dx;
