@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "internal.hpp"
 #include "slosh/common/io.hpp"
@@ -190,9 +191,20 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
     for (const auto& c : cs) found = found || c.id == id;
     return found;
   };
-  for (const char* id : {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.hydrostatic",
-                         "sph.cyl3d.hydrostatic", "sph.box2d.threads", "sph.box2d.resume", "kobe.box2d"})
+  for (const char* id :
+       {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.hydrostatic",
+        "sph.cyl3d.hydrostatic", "sph.kernel", "sph.box2d.threads", "sph.box2d.resume", "kobe.box2d"})
     CHECK_MESSAGE(has(q, id), id);
+  // A simulation id shared by two cases must mean the same configuration (the runner refuses otherwise).
+  for (const auto* cat : {&q, &f}) {
+    std::map<std::string, nlohmann::json> sims;
+    for (const auto& c : *cat)
+      for (const auto& s : c.sims) {
+        const auto cfg = v::sim_config_json(s.config);
+        const auto [it, fresh] = sims.emplace(s.id, cfg);
+        CHECK_MESSAGE((fresh || it->second == cfg), s.id);
+      }
+  }
   // 3D free decay and the cubic-spline rest case: full only (quick's budget; see cases_sph.cpp).
   for (const char* id : {"sph.box3d.decay", "sph.cyl3d.decay", "sph.box3d.hydrostatic-cubic"})
     CHECK_MESSAGE(has(f, id), id);

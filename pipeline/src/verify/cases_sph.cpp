@@ -20,7 +20,8 @@ using sph::config;
 using sph::series;
 
 std::string sim_id(const solver::SimulationConfig& c, const std::string& kind) {
-  return fmt::format("{}-{}-dx{}", sph::geometry_name(c), kind, id_number(c.dx));
+  const std::string kernel = c.kernel == "cubic-spline" ? "" : "-" + c.kernel;
+  return fmt::format("{}-{}-dx{}{}", sph::geometry_name(c), kind, id_number(c.dx), kernel);
 }
 
 // ------------------------------------------------------------------------------------------ hydrostatic
@@ -315,7 +316,8 @@ Case harmonic_case(const std::string& cid, const std::string& tank, double fill,
 
 }  // namespace
 
-std::vector<Case> sph_exec_cases(Level level);  // cases_sph_exec.cpp
+std::vector<Case> sph_exec_cases(Level level);    // cases_sph_exec.cpp
+std::vector<Case> sph_kernel_cases(Level level);  // cases_kernel.cpp
 
 std::vector<Case> sph_cases(Level level) {
   const bool quick = level == Level::Quick;
@@ -367,6 +369,16 @@ std::vector<Case> sph_cases(Level level) {
                              3,
                              {0.1, 0.0667, 0.05},
                              "3 % (solver.md §6 test 4, 3D coarse)"}));
+    // The 2D decay tank (D/L = 0.33, tilt 0.03 m) made 3D, 0.12 m wide, at the 2D case's L/dx = 40 and 60.
+    cs.push_back(decay_case({"sph.box3d.decay-fine",
+                             "box:L=0.6,B=0.12,H=0.3",
+                             0.2,
+                             0.03,
+                             3.0,
+                             0.03,
+                             3,
+                             {0.015, 0.01},
+                             "3 % (solver.md §6 test 4, 3D)"}));
     cs.push_back(decay_case({"sph.cyl3d.decay",
                              cyl,
                              0.6,
@@ -382,6 +394,7 @@ std::vector<Case> sph_cases(Level level) {
     cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
     cs.push_back(harmonic_case("sph.cyl3d.harmonic", cyl, 0.6, 3, 0.1));
   }
+  for (auto& c : sph_kernel_cases(level)) cs.push_back(std::move(c));
   for (auto& c : sph_exec_cases(level)) cs.push_back(std::move(c));
   return cs;
 }
