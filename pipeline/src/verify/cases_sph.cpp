@@ -114,7 +114,6 @@ struct DecaySpec {
   int dim = 2;
   std::vector<double> dxs;  ///< coarse to fine
   std::string tol_source;
-  std::string kernel = "cubic-spline";
 };
 
 /// Free decay of a released first-mode tilt (--initial-tilt, wall amplitude A), released from rest. Probe
@@ -123,7 +122,6 @@ struct DecaySpec {
 /// not analysed: the tilt is a staircase of whole lattice layers and its release is not a clean mode.
 solver::SimulationConfig decay_config(const DecaySpec& s, double dx) {
   auto cfg = config(s.tank, s.fill, s.dim, dx, 1.0);
-  cfg.kernel = s.kernel;
   const double T1 = sph::linear_period(cfg);
   cfg.initial_tilt = s.amplitude;
   cfg.probe_inset = 2 * cfg.smoothing_length();
@@ -357,8 +355,9 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(decay_case(d2));
   // 3D decay: narrow boxes and a small cylinder, full level only. They fail: at the resolutions quick can
   // afford (D/dx = 7) the tilt dies within one period with alpha = 0.1, and with alpha = 0.01 + delta-SPH its
-  // period is 18 % short (measured, 2 x 0.6 m box); the 2D case needs L/dx = 60 for 2 %, which in 3D takes
-  // about 9 minutes on 2 cores, beyond quick's budget. See the issue note.
+  // period is 18 % short (measured, 2 x 0.6 m box). The 2D tank made 3D (0.12 m wide) is overdamped within
+  // one period even at L/dx = 60 (the side walls' pinned layers; 43 min on 2 cores shared with other jobs).
+  // See the issue note.
   if (!quick) {
     cs.push_back(decay_case({"sph.box3d.decay",
                              box3d,
