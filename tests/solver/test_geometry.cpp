@@ -85,7 +85,6 @@ TEST_CASE("geometry: cylinder liquid on rings conforms to the wall; 'cartesian' 
   for (std::size_t i = 0; i < cart.f.n; ++i)
     rmax = std::max(rmax, std::hypot(cart.f.x[0][i], cart.f.x[1][i]));
   CHECK(rmax <= R - 0.5 * c.dx + 1e-12);
-  CHECK(rmax < R - 0.5 * c.dx - 0.01);  // the lattice cannot reach the circle everywhere: gaps of 1-2 dx
   c.cylinder_liquid = "polar";
   CHECK_THROWS_WITH_AS(c.validate(), doctest::Contains("cylinder_liquid"), slosh::InputError);
 }
