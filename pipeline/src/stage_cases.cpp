@@ -201,16 +201,12 @@ json run_compare(Context& c, const CaseId& k) {
           {"window_s", t.empty() ? 0.0 : t.back()}};
 }
 
-/// Period and damping of a released tilt, with the verification harness's fit (verify/analysis.cpp) on the
-/// antisymmetric wall elevation (eta+ - eta-)/2 from T1/2 on: the antisymmetric part cancels the probes'
-/// common still-level offset, which would bias a log decrement of the peaks, and the first half period is the
-/// release of a staircase tilt, not a clean mode.
+/// Period and damping of a released tilt, with the verification harness's fit (verify::fit_released_tilt).
 json free_decay_measure(const std::vector<double>& t, const std::vector<double>& pos,
                         const std::vector<double>& neg, double T1) {
-  std::vector<double> ts, ys;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= 0.5 * T1) ts.push_back(t[i]), ys.push_back(0.5 * (pos[i] - neg[i]));
-  const auto fit = verify::fit_free_decay(ts, ys);
+  verify::Probes p;
+  p.t = t, p.eta_pos = pos, p.eta_neg = neg;
+  const auto fit = verify::fit_released_tilt(p, T1);
   json out = {{"crossings", fit.crossings.size()}, {"peaks", fit.peak_a.size()}};
   if (std::isfinite(fit.period)) out["period_s"] = fit.period;
   if (std::isfinite(fit.damping)) out["damping_ratio"] = fit.damping;

@@ -192,22 +192,18 @@ PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& 
   return p;
 }
 
-std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& y, double width) {
-  std::vector<double> out(y.size());
-  std::size_t lo = 0, hi = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    while (hi < y.size() && t[hi] <= t[i] + 0.5 * width) sum += y[hi++];
-    while (lo < hi && t[lo] < t[i] - 0.5 * width) sum -= y[lo++];
-    out[i] = sum / static_cast<double>(hi - lo);
-  }
-  return out;
-}
-
 std::vector<double> antisymmetric(const Probes& p) {
   std::vector<double> s(p.t.size());
   for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.5 * (p.eta_pos[i] - p.eta_neg[i]);
   return s;
+}
+
+DecayFit fit_released_tilt(const Probes& p, double T1) {
+  std::vector<double> t, s;
+  const auto a = antisymmetric(p);
+  for (std::size_t i = 0; i < p.t.size(); ++i)
+    if (p.t[i] >= 0.5 * T1) t.push_back(p.t[i]), s.push_back(a[i]);
+  return fit_free_decay(t, s);
 }
 
 double j1p_zero(int n) {

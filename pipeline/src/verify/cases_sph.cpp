@@ -129,18 +129,6 @@ solver::SimulationConfig decay_config(const DecaySpec& s, double dx) {
   return cfg;
 }
 
-/// The analysed part of a run: the antisymmetric wall elevation (eta+ - eta-)/2 for t >= T1/2. It is not
-/// detrended: the antisymmetric part already cancels the probes' still-level bias, and a one-period moving
-/// average of an oscillation damped at zeta ~ 0.1 is not zero, so subtracting it shifts the crossings
-/// (measured on the 2D L/dx = 60 run: period -3.8 % detrended, -1.6 % as is, -0.2 % from all crossings).
-DecayFit decay_after_release(const SimRun& r, double T1) {
-  std::vector<double> t, s;
-  const auto a = antisymmetric(r.probes);
-  for (std::size_t i = 0; i < r.probes.t.size(); ++i)
-    if (r.probes.t[i] >= 0.5 * T1) t.push_back(r.probes.t[i]), s.push_back(a[i]);
-  return fit_free_decay(t, s);
-}
-
 void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std::vector<double>& t_lin,
                 CaseOutput& out) {
   std::vector<double> err, zeta;
@@ -194,7 +182,7 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
   for (double dx : s.dxs) {
     const auto cfg = decay_config(s, dx);
     const SimRun& r = env.sim(sim_id(cfg, "decay"));
-    fits.push_back(decay_after_release(r, sph::linear_period(cfg)));
+    fits.push_back(fit_released_tilt(r.probes, sph::linear_period(cfg)));
     t_lin.push_back(sph::linear_period(cfg));
     p.series.push_back(series(fmt::format("SPH dx = {} m", dx), r.probes.t, antisymmetric(r.probes)));
     sph::mass_rows(r, out.rows, fmt::format("dx = {} m", dx));

@@ -56,12 +56,16 @@ struct PowerFit {
 };
 PowerFit fit_power_law(const std::vector<double>& x, const std::vector<double>& y);
 
-/// Centred moving average over a window of `width` seconds (shrinking at the ends).
-std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& y, double width);
-
 /// Half the difference of the two wall probes: the antisymmetric (odd-mode) part of the wall elevation,
 /// insensitive to a common offset of the detected free surface.
 std::vector<double> antisymmetric(const Probes& p);
+
+/// Free decay of a released first-mode tilt: fit_free_decay on the antisymmetric wall elevation for
+/// t >= T1/2. Not detrended: the antisymmetric part already cancels the probes' common still-level offset,
+/// and a one-period moving average of an oscillation damped at zeta ~ 0.1 is not zero, so subtracting it
+/// shifts the crossings (measured on the 2D L/dx = 60 run: period -3.8 % detrended, -1.6 % as is). The first
+/// half period is the release of a staircase tilt, not a clean mode.
+DecayFit fit_released_tilt(const Probes& p, double T1);
 
 /// The n-th zero of J1'(x) by bisection (std::cyl_bessel_j; independent of analytic/'s GSL root finder).
 double j1p_zero(int n);

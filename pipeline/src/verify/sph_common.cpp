@@ -53,14 +53,6 @@ void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& lab
                          "solver.md §6 test 3 (none leaves)"));
 }
 
-DecayFit decay_of(const SimRun& run, double period) {
-  const auto s = antisymmetric(run.probes);
-  const auto base = moving_average(run.probes.t, s, period);
-  std::vector<double> d(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) d[i] = s[i] - base[i];
-  return fit_free_decay(run.probes.t, d);
-}
-
 plot::Series series(std::string label, std::vector<double> x, std::vector<double> y, std::string style) {
   return plot::Series{std::move(label), std::move(x), std::move(y), std::move(style)};
 }

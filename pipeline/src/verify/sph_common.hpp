@@ -22,11 +22,6 @@ std::string geometry_name(const solver::SimulationConfig& c);
 /// Mass conservation and particles kept inside (solver.md §3 health, §6 test 3).
 void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& label);
 
-/// Free-decay analysis of one run: the antisymmetric wall signal minus its moving average over one linear
-/// period (the SPH surface does not return exactly to level: a residual tilt of a few mm remains after the
-/// release, so the oscillation is analysed about its running mean).
-DecayFit decay_of(const SimRun& run, double period);
-
 plot::Series series(std::string label, std::vector<double> x, std::vector<double> y,
                     std::string style = "lines");
 
