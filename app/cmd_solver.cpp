@@ -149,6 +149,9 @@ void add_solver_commands(CLI::App& app) {
   sub->add_option("--coefh", c.coefh, "h = coefh sqrt(dim) dx")->capture_default_str();
   sub->add_option("--coefsound", c.coefsound, "c0 = coefsound sqrt(g D)")->capture_default_str();
   sub->add_option("--alpha", c.alpha, "artificial viscosity coefficient")->capture_default_str();
+  sub->add_option("--viscosity-wall-factor", c.viscosity_wall_factor,
+                  "factor on the viscosity of liquid-wall pairs (DualSPHysics ViscoBoundFactor; 1 = paper)")
+      ->capture_default_str();
   sub->add_option("--delta", c.delta, "delta-SPH density diffusion (Molteni & Colagrossi 2009), 0 = off")
       ->capture_default_str();
   sub->add_option("--shepard", c.shepard_every, "Shepard density filter every N steps (0 = off)")

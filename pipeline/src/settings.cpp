@@ -140,6 +140,7 @@ std::vector<Field> make_fields() {
       field("solver.coefh", &S::solver, &SolverSettings::coefh),
       field("solver.coefsound", &S::solver, &SolverSettings::coefsound),
       field("solver.alpha", &S::solver, &SolverSettings::alpha),
+      field("solver.viscosity_wall_factor", &S::solver, &SolverSettings::viscosity_wall_factor),
       field("solver.delta", &S::solver, &SolverSettings::delta),
       field("solver.shepard_every", &S::solver, &SolverSettings::shepard_every),
       field("solver.xsph", &S::solver, &SolverSettings::xsph),

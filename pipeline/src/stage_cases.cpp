@@ -60,6 +60,7 @@ solver::SimulationConfig base_config(const Tank& tank, double fill, const Solver
   c.coefh = s.coefh;
   c.coefsound = s.coefsound;
   c.alpha = s.alpha;
+  c.viscosity_wall_factor = s.viscosity_wall_factor;
   c.delta = s.delta;
   c.shepard_every = s.shepard_every;
   c.xsph = s.xsph;

@@ -127,6 +127,8 @@ void SimulationConfig::validate() const {
           "must be 'artificial' or 'laminar'");
   require(std::isfinite(alpha) && alpha >= 0.0, "alpha", "must be >= 0");
   require(std::isfinite(nu) && nu >= 0.0, "nu", "must be >= 0, m^2/s");
+  require(std::isfinite(viscosity_wall_factor) && viscosity_wall_factor >= 0.0, "viscosity_wall_factor",
+          "must be >= 0 (1 = the paper's)");
   require(viscosity_sound_speed == "local" || viscosity_sound_speed == "constant", "viscosity_sound_speed",
           "must be 'local' or 'constant'");
   require(std::isfinite(delta) && delta >= 0.0 && delta <= 1.0, "delta", "must be in [0, 1] (0 = off)");

@@ -214,6 +214,7 @@ nlohmann::json config_json(const SimulationConfig& c) {
   j["viscosity"] = c.viscosity;
   j["alpha"] = c.alpha;
   j["nu_m2_s"] = c.nu;
+  j["viscosity_wall_factor"] = c.viscosity_wall_factor;
   j["viscosity_sound_speed"] = c.viscosity_sound_speed;
   j["delta"] = c.delta;
   j["shepard_every"] = c.shepard_every;

@@ -25,6 +25,7 @@ struct Params {
   double eta2 = 0.0;       ///< 0.01 h^2
   double alpha = 0.0;      ///< artificial viscosity (0 with laminar viscosity)
   double nu4 = 0.0;        ///< 4 nu (laminar viscosity, Lo & Shao 2002), 0 = off
+  double wall_visc = 1.0;  ///< factor on alpha and nu4 for liquid-wall pairs
   double delta_hc0 = 0.0;  ///< delta h c0 (Molteni & Colagrossi 2009), 0 = off
   double xsph = 0.0;
   double tensile = 0.0;  ///< 1 = Monaghan (2000) tensile correction on
@@ -70,37 +71,43 @@ struct op_real<Op, std::void_t<typename Op::Real>> {
   using type = typename Op::Real;
 };
 
-/// Indices of the neighbours of one particle inside the support, in candidate order. Filled by collect()
-/// in chunks of at most kChunk candidates; the owner flushes (applies the physics) before it could overflow.
-/// The slack after kCap takes a chunk, the AVX-512 compress's 16-wide stores and the lane padding.
+/// The neighbours of one particle inside the support, in candidate order: index, r_ab by component and r^2,
+/// stored by collect() (so the physics reads them contiguously instead of gathering the positions again).
+/// Filled in chunks of at most kChunk candidates; the owner flushes (applies the physics) before it could
+/// overflow. The slack after kCap takes a chunk, the AVX-512 compress's 16-wide stores and the lane padding.
+/// P is the type of the positions (double, or the pair loop's float mirror).
+template <int D, class P>
 struct NeighbourList {
   static constexpr std::size_t kChunk = 64;
   static constexpr std::size_t kCap = 448;
-  std::uint32_t idx[kCap + kChunk + 16];
+  static constexpr std::size_t kSize = kCap + kChunk + 16;
+  std::uint32_t idx[kSize];
+  P dr[D][kSize];  ///< r_a - r_b by component (x, [y,] z)
+  P r2[kSize];
   std::size_t n = 0;
   bool room() const { return n + kChunk <= kCap; }
 };
 
 /// Appends the candidates b in [c0, c0 + m) (m <= kChunk) closer than sqrt(rc2) to xa. The distances are
-/// computed in one vectorised pass, then the indices are compacted (a branch-free scalar pass). P is the
-/// type of the positions (double, or the pair loop's float mirror).
+/// computed in one vectorised pass, then compacted (a branch-free scalar pass).
 template <int D, class P>
 [[gnu::always_inline]] inline void collect(const std::array<const P*, D>& xb, std::size_t c0, std::size_t m,
-                                           const std::array<P, D>& xa, P rc2, NeighbourList& nl) {
-  const P* __restrict x0 = xb[0] + c0;
-  const P* __restrict x1 = xb[1] + c0;
-  const P* __restrict x2 = xb[D - 1] + c0;
-  const P xa0 = xa[0], xa1 = xa[1], xa2 = xa[D - 1];
-  P r2[NeighbourList::kChunk];
+                                           const std::array<P, D>& xa, P rc2, NeighbourList<D, P>& nl) {
+  constexpr std::size_t kChunk = NeighbourList<D, P>::kChunk;
+  P dr[D][kChunk], r2[kChunk];
   for (std::size_t j = 0; j < m; ++j) {
-    const P d0 = xa0 - x0[j], d2 = xa2 - x2[j];
-    const P d1 = D == 3 ? xa1 - x1[j] : P(0);
-    r2[j] = d0 * d0 + d1 * d1 + d2 * d2;
+    P s = 0;
+    for_dims<D>([&](auto d) {
+      dr[d][j] = xa[d] - xb[d][c0 + j];
+      s += dr[d][j] * dr[d][j];
+    });
+    r2[j] = s;
   }
   std::size_t n = nl.n;
-  std::uint32_t* __restrict out = nl.idx;
   for (std::size_t j = 0; j < m; ++j) {
-    out[n] = static_cast<std::uint32_t>(c0 + j);
+    nl.idx[n] = static_cast<std::uint32_t>(c0 + j);
+    for_dims<D>([&](auto d) { nl.dr[d][n] = dr[d][j]; });
+    nl.r2[n] = r2[j];
     n += r2[j] < rc2 ? 1 : 0;
   }
   nl.n = n;
@@ -108,63 +115,63 @@ template <int D, class P>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 /// collect() for float positions with AVX-512: distances and compaction 16 candidates at a time
-/// (vpcompressd), same result and order as the generic version. Called only where the CPU has AVX-512F.
+/// (vpcompressd/vcompressps into registers, then plain stores), same result and order as the generic
+/// version. Called only where the CPU has AVX-512F.
 template <int D>
 __attribute__((target("avx512f"))) inline void collect_avx512(const std::array<const float*, D>& xb,
                                                               std::size_t c0, std::size_t m,
                                                               const std::array<float, D>& xa, float rc2,
-                                                              NeighbourList& nl) {
-  const __m512 a0 = _mm512_set1_ps(xa[0]), a1 = _mm512_set1_ps(xa[1]), a2 = _mm512_set1_ps(xa[D - 1]);
+                                                              NeighbourList<D, float>& nl) {
   const __m512 lim = _mm512_set1_ps(rc2);
   const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   std::size_t n = nl.n;
   for (std::size_t k = 0; k < m; k += 16) {
     const __mmask16 live = m - k >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (m - k)) - 1u);
     const std::size_t b = c0 + k;
-    const __m512 d0 = _mm512_sub_ps(a0, _mm512_maskz_loadu_ps(live, xb[0] + b));
-    const __m512 d2 = _mm512_sub_ps(a2, _mm512_maskz_loadu_ps(live, xb[D - 1] + b));
-    __m512 r2 = _mm512_mul_ps(d0, d0);
-    if constexpr (D == 3) {
-      const __m512 d1 = _mm512_sub_ps(a1, _mm512_maskz_loadu_ps(live, xb[1] + b));
-      r2 = _mm512_add_ps(r2, _mm512_mul_ps(d1, d1));
+    __m512 dr[D];
+    __m512 r2 = _mm512_setzero_ps();
+    for (int d = 0; d < D; ++d) {
+      dr[d] = _mm512_sub_ps(_mm512_set1_ps(xa[d]), _mm512_maskz_loadu_ps(live, xb[d] + b));
+      r2 = _mm512_add_ps(r2, _mm512_mul_ps(dr[d], dr[d]));
     }
-    r2 = _mm512_add_ps(r2, _mm512_mul_ps(d2, d2));
     const __mmask16 in = _mm512_mask_cmp_ps_mask(live, r2, lim, _CMP_LT_OQ);
     const __m512i ids = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(b)), iota);
     _mm512_storeu_si512(nl.idx + n, _mm512_maskz_compress_epi32(in, ids));
+    for (int d = 0; d < D; ++d) _mm512_storeu_ps(nl.dr[d] + n, _mm512_maskz_compress_ps(in, dr[d]));
+    _mm512_storeu_ps(nl.r2 + n, _mm512_maskz_compress_ps(in, r2));
     n += static_cast<std::size_t>(__builtin_popcount(in));
   }
   nl.n = n;
 }
 #endif
 
-/// Hands the listed neighbours to the interaction "op", kLanes at a time: r_ab is recomputed from the
-/// positions (type P) and converted to the op's type; each lane accumulates into its own sums in `acc` (a
-/// separate object from the read-only op, so loads from the op are hoisted). The list is padded to whole
-/// lane blocks with its first neighbour under a zero mask (finite values, no contribution). The order of
-/// the sums depends only on the particle order, never on the thread count.
+/// Hands the listed neighbours to the interaction "op", kLanes at a time, with r_ab converted to the op's
+/// type; each lane accumulates into its own sums in `acc` (a separate object from the read-only op, so loads
+/// from the op are hoisted). The list is padded to whole lane blocks with its first neighbour under a zero
+/// mask (finite values, no contribution). The order of the sums depends only on the particle order, never
+/// on the thread count.
 template <int D, bool Moving, class P, class Op, class Acc>
-[[gnu::always_inline]] inline void apply(const std::array<const P*, D>& xb, const std::array<P, D>& xa,
-                                         NeighbourList& nl, const Op& op, Acc& acc) {
+[[gnu::always_inline]] inline void apply(NeighbourList<D, P>& nl, const Op& op, Acc& acc) {
   using T = typename op_real<Op>::type;
-  const P* __restrict x0 = xb[0];
-  const P* __restrict x1 = xb[1];
-  const P* __restrict x2 = xb[D - 1];
-  const P xa0 = xa[0], xa1 = xa[1], xa2 = xa[D - 1];
   const std::size_t n = nl.n;
-  std::uint32_t* idx = nl.idx;
-  for (std::size_t j = n; j % kLanes != 0; ++j) idx[j] = idx[0];  // pad the last lane block
+  for (std::size_t j = n; j % kLanes != 0; ++j) {  // pad the last lane block
+    nl.idx[j] = nl.idx[0], nl.r2[j] = nl.r2[0];
+    for_dims<D>([&](auto d) { nl.dr[d][j] = nl.dr[d][0]; });
+  }
+  const std::uint32_t* __restrict idx = nl.idx;
+  const P* __restrict e0 = nl.dr[0];
+  const P* __restrict e1 = nl.dr[D == 3 ? 1 : 0];
+  const P* __restrict e2 = nl.dr[D - 1];
+  const P* __restrict r2 = nl.r2;
   for (std::size_t k = 0; k < n; k += kLanes) {
 #ifdef SLOSH_OMP_SIMD
 #pragma omp simd
 #endif
     for (std::size_t j = 0; j < kLanes; ++j) {
       const bool in = k + j < n;
-      const std::size_t b = idx[k + j];
-      const P d0 = xa0 - x0[b], d2 = xa2 - x2[b];
-      const P d1 = D == 3 ? xa1 - x1[b] : P(0);
-      const P r2 = d0 * d0 + d1 * d1 + d2 * d2;
-      op.template lane<Moving>(acc, j, b, in, Rab<D, T>{T(d0), T(d1), T(d2)}, T(r2));
+      const std::size_t i = k + j;
+      const T d1 = D == 3 ? T(e1[i]) : T(0);
+      op.template lane<Moving>(acc, j, idx[i], in, Rab<D, T>{T(e0[i]), d1, T(e2[i])}, T(r2[i]));
     }
   }
 }
@@ -177,12 +184,13 @@ template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
                                               const std::array<std::size_t, 2 * R>& r, std::size_t nranges,
                                               const std::array<P, D>& xa, P rc2, const Op& op, Acc& acc,
                                               bool avx512 = false) {
-  NeighbourList nl;
+  using List = NeighbourList<D, P>;
+  List nl;
   for (std::size_t i = 0; i < nranges; ++i) {
     const std::size_t b1 = r[2 * i + 1];
-    for (std::size_t c0 = r[2 * i]; c0 < b1; c0 += NeighbourList::kChunk) {
-      if (!nl.room()) apply<D, Moving>(xb, xa, nl, op, acc), nl.n = 0;
-      const std::size_t m = b1 - c0 < NeighbourList::kChunk ? b1 - c0 : NeighbourList::kChunk;
+    for (std::size_t c0 = r[2 * i]; c0 < b1; c0 += List::kChunk) {
+      if (!nl.room()) apply<D, Moving>(nl, op, acc), nl.n = 0;
+      const std::size_t m = b1 - c0 < List::kChunk ? b1 - c0 : List::kChunk;
 #if defined(__x86_64__) && defined(__GNUC__)
       if constexpr (std::is_same_v<P, float>) {
         if (avx512) {
@@ -195,7 +203,7 @@ template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
     }
   }
   (void)avx512;
-  if (nl.n > 0) apply<D, Moving>(xb, xa, nl, op, acc);
+  if (nl.n > 0) apply<D, Moving>(nl, op, acc);
 }
 
 /// Visits b in [b0, b1) (one range, double positions).
@@ -279,12 +287,13 @@ inline double tensile_r(double pr) { return pr > 0.0 ? 0.01 * pr : -0.2 * pr; }
 template <class T>
 struct PairConsts {
   T mass, h, eta2, alpha, nu4, tensile, inv_wdp;
-  explicit PairConsts(const Params& p)
+  /// visc: factor on the viscosity (p.wall_visc for liquid-wall pairs).
+  explicit PairConsts(const Params& p, double visc = 1.0)
       : mass(T(p.mass)),
         h(T(p.h)),
         eta2(T(p.eta2)),
-        alpha(T(p.alpha)),
-        nu4(T(p.nu4)),
+        alpha(T(visc * p.alpha)),
+        nu4(T(visc * p.nu4)),
         tensile(T(p.tensile)),
         inv_wdp(T(p.inv_wdp)) {}
 };
@@ -292,7 +301,9 @@ struct PairConsts {
 /// Rates of particle a (liquid, or boundary with va = 0): continuity, momentum, XSPH, thermal energy and the
 /// viscous time-step term, from neighbours b (liquid if Moving, else boundary at rest). T is the pair
 /// arithmetic (float by default: r_ab is formed in double, then rounded; checked against double on probes).
-template <int D, KernelKind K, class T = double>
+/// General = false drops the laminar viscosity and the density diffusion (the paper's settings have
+/// neither; the dead terms cost 6-8 % of a step, bench/sph).
+template <int D, KernelKind K, class T = double, bool General = true>
 struct RateOp {
   using Real = T;
   PairConsts<T> p;
@@ -338,13 +349,13 @@ struct RateOp {
     const T pp = pra + prb;
     const T mF = m * F;
     const T coef = mF * (pp + pi + tens);
-    const T lam = p.nu4 * mF * r2 * inv_rsum * inv_r2e;
+    const T lam = General ? p.nu4 * mF * r2 * inv_rsum * inv_r2e : T(0);
     const T xw = T(2) * m * W * inv_rsum;  // m W / rho_bar
     for_dims<D>([&](auto d) {
       s.acc[d][j] += -coef * dr[d] + lam * dv[d];
       s.xs[d][j] -= xw * dv[d];
     });
-    s.cont[j] += mF * vr + (Moving ? diffuse * T(2) * (rhoa - rb) * mF / rb : T(0));
+    s.cont[j] += mF * vr + (General && Moving ? diffuse * T(2) * (rhoa - rb) * mF / rb : T(0));
     s.de[j] += T(0.5) * mF * (pp + pi) * vr;
     const T amu = in ? std::abs(muab) : T(0);
     s.mu[j] = s.mu[j] > amu ? s.mu[j] : amu;

@@ -50,6 +50,8 @@ ForceBlock boundary_forces(const Sim<D>& s) {
   const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
   std::vector<ForceBlock> blocks(nblk);
   const Source<D> fs = source(s.f);
+  Params pw = s.p;  // the liquid-wall pairs' viscosity, as in the rate loop
+  pw.alpha *= pw.wall_visc, pw.nu4 *= pw.wall_visc;
   parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     ForceBlock fb;
     std::array<std::size_t, 2 * Grid<D>::kRows> rows{};
@@ -58,7 +60,7 @@ ForceBlock boundary_forces(const Sim<D>& s) {
       if (b0 == b1) continue;
       g.rows(g.unlinear(c), rows);
       for (std::size_t a = b0; a < b1; ++a) {
-        ForceOp<D, K> op{s.p, s.ker, fs};
+        ForceOp<D, K> op{pw, s.ker, fs};
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a];
         op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.rec[a * kRecB + kRecCs],

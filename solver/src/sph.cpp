@@ -23,6 +23,7 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   const bool laminar = c.viscosity == "laminar";
   p.alpha = laminar ? 0.0 : c.alpha;
   p.nu4 = laminar ? 4.0 * c.nu : 0.0;
+  p.wall_visc = c.viscosity_wall_factor;
   p.delta_hc0 = c.delta * p.h * p.c0;
   p.xsph = c.xsph;
   p.kernel = parse_kernel(c.kernel);

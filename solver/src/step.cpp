@@ -34,15 +34,30 @@ template <int D, bool Moving, class P, class Op, class Acc>
 #define SLOSH_CLONES
 #endif
 
+/// The rate op of particle a of `own` (liquid if Moving, else boundary: at rest), gathering from the liquid
+/// `fs` first; also sets xa, its position in the pair type T. pr_a = P/rho^2 in double (the tensile term).
+template <int D, KernelKind K, class T, bool General, bool Moving>
+[[gnu::always_inline]] inline RateOp<D, K, T, General> op_at(const PairConsts<T>& pc, const Kernel<D>& ker,
+                                                             const Source<D, T>& fs, const Source<D, T>& own,
+                                                             std::size_t a, double pr_a,
+                                                             std::array<T, D>& xa) {
+  RateOp<D, K, T, General> op{pc, ker, fs};
+  const std::size_t k = a * own.stride;
+  for (int d = 0; d < D; ++d) xa[d] = own.x[d][a], op.va[d] = Moving ? own.v[d][k] : T(0);
+  op.rhoa = own.rho[k], op.pra = own.pr[k], op.csa = T(own.cs[a * own.cs_stride]);
+  op.ra = T(tensile_r(pr_a));
+  return op;
+}
+
 /// Rates of the liquid and boundary particles of cells [lo, hi): the solver's hot loop (solver.md 1, 5).
-template <int D, KernelKind K, class T>
+template <int D, KernelKind K, class T, bool General>
 SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::size_t hi) {
   const Params& p = sim.p;
   const Grid<D>& g = sim.g;
   Fluid<D>& f = sim.f;
   Boundary<D>& bd = sim.bd;
   const Source<D, T> fs = source_t<D, T>(f), bs = source_t<D, T>(bd);
-  const PairConsts<T> pc(p);
+  const PairConsts<T> pc(p), pc_wall(p, p.wall_visc);
   const T rc2 = T(p.rc2);
   const bool avx512 = p.avx512;
   EvalStats st;
@@ -52,16 +67,12 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     if (a0 == a1 && b0 == b1) continue;
     g.rows(g.unlinear(c), rows);
     for (std::size_t a = a0; a < a1; ++a) {
-      RateOp<D, K, T> op{pc, sim.ker, fs};
       std::array<T, D> xa;
-      const std::size_t k = a * fs.stride;
-      for (int d = 0; d < D; ++d) xa[d] = fs.x[d][a], op.va[d] = fs.v[d][k];
-      op.rhoa = fs.rho[k], op.pra = fs.pr[k], op.csa = T(fs.cs[a * fs.cs_stride]);
-      op.ra = T(tensile_r(f.pr[a]));
+      auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.pr[a], xa);
       op.diffuse = T(p.delta_hc0);
-      typename RateOp<D, K, T>::Acc s{};
+      typename RateOp<D, K, T, General>::Acc s{};
       gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
-      op.src = bs;
+      op.src = bs, op.p = pc_wall;
       gather<D, false>(g, rows, g.bstart, bs.x, xa, rc2, op, s, avx512);
       // Body forces in the tank frame: gravity and f_frame = -a_g along x (solver.md, Excitation).
       double amag = 0.0, umag = 0.0, check = 0.0;
@@ -86,13 +97,9 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     }
     // Boundary particles only need the continuity equation, from liquid neighbours (boundaries are at rest).
     for (std::size_t a = b0; a < b1; ++a) {
-      RateOp<D, K, T> op{pc, sim.ker, fs};
       std::array<T, D> xa;
-      for (int d = 0; d < D; ++d) xa[d] = bs.x[d][a], op.va[d] = T(0);
-      const std::size_t k = a * bs.stride;
-      op.rhoa = bs.rho[k], op.pra = bs.pr[k], op.csa = T(bs.cs[a * bs.cs_stride]);
-      op.ra = T(tensile_r(bd.pr[a]));
-      typename RateOp<D, K, T>::Acc s{};
+      const auto op = op_at<D, K, T, General, false>(pc, sim.ker, fs, bs, a, bd.pr[a], xa);
+      typename RateOp<D, K, T, General>::Acc s{};
       gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
       bd.drho[a] = lane_sum(s.cont);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
@@ -109,9 +116,12 @@ EvalStats Sim<D>::evaluate_k(double ag) {
   const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
   blocks.assign(nblk, EvalStats{});
   const bool single = cfg.precision == "single";
+  // The float loop without the laminar and diffusion terms where they are off; double keeps one version.
+  const bool general = p.nu4 != 0.0 || p.delta_hc0 != 0.0;
   parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
-    blocks[lo / kCellGrain] =
-        single ? rate_cells<D, K, float>(*this, ag, lo, hi) : rate_cells<D, K, double>(*this, ag, lo, hi);
+    blocks[lo / kCellGrain] = !single   ? rate_cells<D, K, double, true>(*this, ag, lo, hi)
+                              : general ? rate_cells<D, K, float, true>(*this, ag, lo, hi)
+                                        : rate_cells<D, K, float, false>(*this, ag, lo, hi);
   });
   EvalStats all;
   for (const auto& b : blocks) {

@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -78,4 +80,79 @@ TEST_CASE("neighbours: cell list equals brute force, random particles, 2D and 3D
   c3.fill = 0.3;
   c3.dx = 0.05;
   check_random<3>(c3, 2);
+}
+
+namespace {
+
+/// Records, per visited neighbour, its index, r_ab and r^2 as the pair loop hands them over.
+struct RecordOp {
+  using Real = float;
+  struct Acc {
+    std::vector<std::size_t> b;
+    std::vector<std::array<float, 4>> geo;  // r_ab by component (x, y, z), r^2
+  };
+  template <bool Moving>
+  void lane(Acc& s, std::size_t, std::size_t b, bool in, const Rab<3, float>& dr, float r2) const {
+    if (!in) return;
+    s.b.push_back(b);
+    s.geo.push_back({dr.d0, dr.d1, dr.d2, r2});
+  }
+};
+
+}  // namespace
+
+TEST_CASE("neighbours: the float pair loop's list (portable and AVX-512 compaction) equals brute force") {
+  SimulationConfig c;
+  c.tank = slosh::Tank::parse("box:L=0.6,B=0.4,H=0.5");
+  c.fill = 0.3;
+  c.dx = 0.04;
+  Sim<3> s(c);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.3 * c.dx, 0.3 * c.dx);
+  for (std::size_t i = 0; i < s.f.n; ++i)
+    for (int d = 0; d < 3; ++d) s.f.x[d][i] += jitter(rng);
+  s.sort_fluid(false);
+  s.equation_of_state();  // fills the float position mirrors
+  const Source<3, float> fs = source_f(s.f);
+  const float rc2 = static_cast<float>(s.p.rc2);
+  std::vector<bool> paths{false};
+  if (s.p.avx512) paths.push_back(true);  // the AVX-512 compaction only where the CPU has it
+  for (bool avx512 : paths) {
+    std::size_t total = 0, mismatches = 0, geometry = 0;
+    for (std::size_t a = 0; a < s.f.n; ++a) {
+      std::array<float, 3> xa{};
+      for (int d = 0; d < 3; ++d) xa[d] = s.f.xf[d][a];
+      std::array<int, 3> cell{};
+      for (int d = 0; d < 3; ++d) cell[d] = s.g.coord(s.f.x[d][a], d);
+      std::array<std::size_t, 2 * Grid<3>::kRows> rows{}, rg{};
+      s.g.rows(cell, rows);
+      s.g.ranges(rows, s.g.fstart, rg);
+      RecordOp::Acc acc;
+      for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, avx512);
+      // Brute force in the same float arithmetic: r_ab = x_a - x_b by component, r^2 summed x, y, z.
+      std::vector<std::size_t> want;
+      for (std::size_t b = 0; b < s.f.n; ++b) {
+        float r2 = 0.0f;
+        for (int d = 0; d < 3; ++d) r2 += (xa[d] - s.f.xf[d][b]) * (xa[d] - s.f.xf[d][b]);
+        if (r2 < rc2) want.push_back(b);
+      }
+      std::vector<std::size_t> got = acc.b;
+      std::sort(got.begin(), got.end());
+      total += want.size();
+      if (got != want) ++mismatches;
+      for (std::size_t k = 0; k < acc.b.size(); ++k) {
+        const std::size_t b = acc.b[k];
+        const auto& e = acc.geo[k];
+        bool ok = true;
+        for (int d = 0; d < 3; ++d) ok = ok && e[d] == xa[d] - s.f.xf[d][b];
+        ok = ok && std::abs(e[3] - (e[0] * e[0] + e[1] * e[1] + e[2] * e[2])) <= 1e-6f * e[3];
+        if (!ok) ++geometry;
+      }
+    }
+    std::printf("float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab\n",
+                avx512 ? "AVX-512" : "portable", s.f.n, total, mismatches, geometry);
+    CHECK(total > 50 * s.f.n);  // a full 3D neighbourhood: not vacuous
+    CHECK(mismatches == 0);
+    CHECK(geometry == 0);
+  }
 }

@@ -313,8 +313,9 @@ std::vector<Case> sph_cases(Level level) {
   const std::string box2d = "box:L=0.6,B=0.6,H=0.4";
   // 2D harmonic: D/L = 0.67 (the paper's), L/dx = 30.
   const std::string box2h = "box:L=0.6,B=0.6,H=0.6";
-  // Narrow 3D box: 2 m long, two particles wide at dx = 0.1 m; cylinder R = 0.8 m.
-  const std::string box3d = "box:L=2,B=0.2,H=0.9", cyl = "cylinder:R=0.8,H=0.8";
+  // 3D box 2 m long and 1.2 m wide (12 particles at dx = 0.1 m: a box two particles wide, 0.2 m, read the
+  // harmonic peak 68 % low and kept no free decay; see the 3D decay note below); cylinder R = 0.8 m.
+  const std::string box3d = "box:L=2,B=1.2,H=0.9", cyl = "cylinder:R=0.8,H=0.8";
   std::vector<Case> cs;
   cs.push_back(rest_case("sph.box2d.hydrostatic", "box:L=3,B=3,H=1.2", 0.9, 2, 0.1));
   // 3D at rest with the Wendland C2 kernel: the cubic spline at coefh 0.92 (h = 1.59 dx, ~136 neighbours) is
@@ -341,11 +342,12 @@ std::vector<Case> sph_cases(Level level) {
                "2 % (solver.md §6 test 4, L/dx >= 60)"};
   if (!quick) d2.dxs = {0.015, 0.01, 0.0075};
   cs.push_back(decay_case(d2));
-  // 3D decay: narrow boxes and a small cylinder, full level only. They fail: at the resolutions quick can
-  // afford (D/dx = 7) the tilt dies within one period with alpha = 0.1, and with alpha = 0.01 + delta-SPH its
-  // period is 18 % short (measured, 2 x 0.6 m box). The 2D tank made 3D (0.12 m wide) is overdamped within
-  // one period even at L/dx = 60 (the side walls' pinned layers; 43 min on 2 cores shared with other jobs).
-  // See the issue note.
+  // 3D decay, full level only. The boxes are wide: in a box 8 particles wide (the 2D tank made 3D, 0.12 m
+  // at dx 0.015 m) the side walls' dynamic-boundary layers kill the tilt within one period; 24 particles
+  // wide (0.36 m) it oscillates. Both still fail 3 %: -8.2 % and -7.2 % at L/dx = 40 (zeta 0.18), the 2D
+  // error at the same L/h (h = 1.59 dx in 3D, 1.30 dx in 2D: 2D gives -4.9 % at L/dx = 40 = L/h 31 and
+  // extrapolates to -8.5 % at L/h 25). Measured: with h = 1.30 dx (coefh 0.75) the 3D period is within
+  // 1 %. The tests keep the paper's coefh; see the issue note.
   if (!quick) {
     cs.push_back(decay_case({"sph.box3d.decay",
                              box3d,
@@ -356,15 +358,15 @@ std::vector<Case> sph_cases(Level level) {
                              3,
                              {0.1, 0.0667, 0.05},
                              "3 % (solver.md §6 test 4, 3D coarse)"}));
-    // The 2D decay tank (D/L = 0.33, tilt 0.03 m) made 3D, 0.12 m wide, at the 2D case's L/dx = 40 and 60.
-    cs.push_back(decay_case({"sph.box3d.decay-fine",
-                             "box:L=0.6,B=0.12,H=0.3",
+    // The 2D decay tank (D/L = 0.33, tilt 0.03 m) made 3D, 0.36 m wide, at the 2D case's L/dx = 30 and 40.
+    cs.push_back(decay_case({"sph.box3d.decay-wide",
+                             "box:L=0.6,B=0.36,H=0.3",
                              0.2,
                              0.03,
                              3.0,
                              0.03,
                              3,
-                             {0.015, 0.01},
+                             {0.02, 0.015},
                              "3 % (solver.md §6 test 4, 3D)"}));
     cs.push_back(decay_case({"sph.cyl3d.decay",
                              cyl,

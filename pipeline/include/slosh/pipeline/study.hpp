@@ -86,8 +86,9 @@ struct SolverSettings {
   std::string kernel = "cubic-spline";
   double coefh = 0.92;
   double coefsound = 35.0;
-  double alpha = 0.1;  ///< artificial viscosity (paper: 0.1)
-  double delta = 0.0;  ///< delta-SPH density diffusion (paper: off)
+  double alpha = 0.1;                  ///< artificial viscosity (paper: 0.1)
+  double viscosity_wall_factor = 1.0;  ///< factor on the viscosity of liquid-wall pairs (paper: 1)
+  double delta = 0.0;                  ///< delta-SPH density diffusion (paper: off)
   int shepard_every = 30;
   double xsph = 0.5;
   std::string integrator = "predictor-corrector";

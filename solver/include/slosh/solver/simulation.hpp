@@ -83,6 +83,9 @@ struct SimulationConfig {
       "artificial";    ///< "artificial" (Monaghan 1992, alpha) | "laminar" (Lo & Shao 2002, nu)
   double alpha = 0.1;  ///< artificial viscosity coefficient
   double nu = 1.0e-6;  ///< kinematic viscosity for "laminar", m^2/s
+  /// Factor on the viscosity (alpha or nu) of liquid-wall pairs (DualSPHysics' ViscoBoundFactor); 1 = the
+  /// paper's dynamic boundary, where the wall pairs carry the liquid's viscosity.
+  double viscosity_wall_factor = 1.0;
   std::string viscosity_sound_speed = "local";  ///< "local" c = c0 (rho/rho0)^3 (SPHysics) | "constant" c0
   double delta = 0.0;      ///< density diffusion coefficient (delta-SPH, Molteni & Colagrossi 2009); 0 = off
   int shepard_every = 30;  ///< Shepard density filter every N steps; 0 = off
