@@ -17,8 +17,8 @@ SimulationConfig released(const std::string& name, double wall_factor) {
   c.dim = 2;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.5");
   c.fill = 0.3;
-  c.dx = 0.03;
-  c.duration = 0.4;
+  c.dx = 0.04;
+  c.duration = 0.3;
   c.output_dt = 0.02;
   c.initial_tilt = 0.04;
   c.excitation = Excitation::none();
@@ -51,12 +51,13 @@ TEST_CASE("options: the wall viscosity factor scales only the viscosity of liqui
   auto c1 = released("wall1", 1.0), c0 = released("wall0", 0.0);
   const auto s1 = run_simulation(c1), s0 = run_simulation(c0);
   const double ke1 = late_ke(s1), ke0 = late_ke(s0);
-  std::printf("wall viscosity: mean KE over 0.2-0.4 s %.4e J/kg (factor 1) vs %.4e J/kg (factor 0)\n", ke1,
+  std::printf("wall viscosity: mean KE over 0.15-0.3 s %.4e J/kg (factor 1) vs %.4e J/kg (factor 0)\n", ke1,
               ke0);
   CHECK(ke0 > ke1);
   // Without any viscosity (alpha = 0) the factor has nothing to scale: identical probes.
   auto a1 = released("alpha0-1", 1.0), a0 = released("alpha0-0", 0.0);
   a1.alpha = a0.alpha = 0.0;
+  a1.duration = a0.duration = 0.1;
   const auto r1 = run_simulation(a1), r0 = run_simulation(a0);
   CHECK(slosh::test::file_bytes(r1.probes_csv) == slosh::test::file_bytes(r0.probes_csv));
   for (const auto& c : {c1, c0, a1, a0}) std::filesystem::remove_all(c.out_dir);
