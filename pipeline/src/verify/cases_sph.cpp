@@ -21,7 +21,8 @@ using sph::series;
 
 std::string sim_id(const solver::SimulationConfig& c, const std::string& kind) {
   const std::string kernel = c.kernel == "cubic-spline" ? "" : "-" + c.kernel;
-  return fmt::format("{}-{}-dx{}{}", sph::geometry_name(c), kind, id_number(c.dx), kernel);
+  const std::string coefh = c.coefh == 0.92 ? "" : "-coefh" + id_number(c.coefh);
+  return fmt::format("{}-{}-dx{}{}{}", sph::geometry_name(c), kind, id_number(c.dx), kernel, coefh);
 }
 
 // ------------------------------------------------------------------------------------------ hydrostatic
@@ -114,6 +115,7 @@ struct DecaySpec {
   int dim = 2;
   std::vector<double> dxs;  ///< coarse to fine
   std::string tol_source;
+  double coefh = 0.92;  ///< the paper's; h = coefh sqrt(dim) dx
 };
 
 /// Free decay of a released first-mode tilt (--initial-tilt, wall amplitude A), released from rest. Probe
@@ -122,6 +124,7 @@ struct DecaySpec {
 /// not analysed: the tilt is a staircase of whole lattice layers and its release is not a clean mode.
 solver::SimulationConfig decay_config(const DecaySpec& s, double dx) {
   auto cfg = config(s.tank, s.fill, s.dim, dx, 1.0);
+  cfg.coefh = s.coefh;
   const double T1 = sph::linear_period(cfg);
   cfg.initial_tilt = s.amplitude;
   cfg.probe_inset = 2 * cfg.smoothing_length();
@@ -212,14 +215,14 @@ Case decay_case(const DecaySpec& s) {
   Case c;
   c.id = s.id;
   c.group = "sph";
-  c.title = fmt::format("Free decay: period, damping{}, {}D {}", s.dxs.size() >= 3 ? ", convergence" : "",
-                        s.dim, s.tank);
+  c.title = fmt::format("Free decay: period, damping{}, {}D {}{}", s.dxs.size() >= 3 ? ", convergence" : "",
+                        s.dim, s.tank, s.coefh == 0.92 ? "" : fmt::format(", coefh {}", s.coefh));
   for (double dx : s.dxs) {
     const auto cfg = decay_config(s, dx);
     c.sims.push_back({sim_id(cfg, "decay"), cfg});
   }
-  c.settings = {
-      {"tank", s.tank}, {"fill_m", s.fill}, {"dim", s.dim}, {"dx_m", s.dxs}, {"amplitude_m", s.amplitude}};
+  c.settings = {{"tank", s.tank}, {"fill_m", s.fill},           {"dim", s.dim},
+                {"dx_m", s.dxs},  {"amplitude_m", s.amplitude}, {"coefh", s.coefh}};
   c.run = [s](const CaseEnv& env) { return run_decay(env, s); };
   return c;
 }
@@ -368,6 +371,20 @@ std::vector<Case> sph_cases(Level level) {
                              3,
                              {0.02, 0.015},
                              "3 % (solver.md §6 test 4, 3D)"}));
+    // The same at L/dx = 60 with the 2D case's h = 1.30 dx (coefh 0.75, ~74 neighbours), a stated deviation
+    // from the paper's coefh: it isolates the 3D solver from the coarser 3D h. Measured by the harness's fit
+    // on a standalone run: -0.23 %, zeta 0.149 (26 min on 2 cores).
+    DecaySpec dh{"sph.box3d.decay-h",
+                 "box:L=0.6,B=0.36,H=0.3",
+                 0.2,
+                 0.03,
+                 2.0,
+                 0.02,
+                 3,
+                 {0.01},
+                 "2 % (solver.md §6 test 4, L/dx >= 60), at the 2D case's h/dx"};
+    dh.coefh = 0.75;
+    cs.push_back(decay_case(dh));
     cs.push_back(decay_case({"sph.cyl3d.decay",
                              cyl,
                              0.6,
