@@ -36,6 +36,12 @@ struct Params {
   bool avx512 = false;  ///< the CPU has AVX-512F (the float neighbour search then uses it)
   int shepard_every = 30;
   KernelKind kernel = KernelKind::CubicSpline;
+  /// The constants of liquid-wall pairs: the viscosity scaled by wall_visc (rate loop and wall-force probe).
+  Params wall_pairs() const {
+    Params w = *this;
+    w.alpha *= wall_visc, w.nu4 *= wall_visc;
+    return w;
+  }
 };
 
 /// Calls f(std::integral_constant<int, d>) for d = 0 .. D-1: the component loops of the pair math are
@@ -287,13 +293,12 @@ inline double tensile_r(double pr) { return pr > 0.0 ? 0.01 * pr : -0.2 * pr; }
 template <class T>
 struct PairConsts {
   T mass, h, eta2, alpha, nu4, tensile, inv_wdp;
-  /// visc: factor on the viscosity (p.wall_visc for liquid-wall pairs).
-  explicit PairConsts(const Params& p, double visc = 1.0)
+  explicit PairConsts(const Params& p)
       : mass(T(p.mass)),
         h(T(p.h)),
         eta2(T(p.eta2)),
-        alpha(T(visc * p.alpha)),
-        nu4(T(visc * p.nu4)),
+        alpha(T(p.alpha)),
+        nu4(T(p.nu4)),
         tensile(T(p.tensile)),
         inv_wdp(T(p.inv_wdp)) {}
 };

@@ -50,8 +50,7 @@ ForceBlock boundary_forces(const Sim<D>& s) {
   const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
   std::vector<ForceBlock> blocks(nblk);
   const Source<D> fs = source(s.f);
-  Params pw = s.p;  // the liquid-wall pairs' viscosity, as in the rate loop
-  pw.alpha *= pw.wall_visc, pw.nu4 *= pw.wall_visc;
+  const Params pw = s.p.wall_pairs();  // the liquid-wall pairs' viscosity, as in the rate loop
   parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     ForceBlock fb;
     std::array<std::size_t, 2 * Grid<D>::kRows> rows{};

@@ -57,7 +57,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   Fluid<D>& f = sim.f;
   Boundary<D>& bd = sim.bd;
   const Source<D, T> fs = source_t<D, T>(f), bs = source_t<D, T>(bd);
-  const PairConsts<T> pc(p), pc_wall(p, p.wall_visc);
+  const PairConsts<T> pc(p), pc_wall(p.wall_pairs());
   const T rc2 = T(p.rc2);
   const bool avx512 = p.avx512;
   EvalStats st;
