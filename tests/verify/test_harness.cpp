@@ -10,6 +10,7 @@
 #include "slosh/common/io.hpp"
 #include "slosh/common/units.hpp"
 #include "slosh/pipeline/verify.hpp"
+#include "sph_common.hpp"
 
 namespace v = slosh::pipeline::verify;
 namespace fs = std::filesystem;
@@ -162,6 +163,32 @@ TEST_CASE("a throwing case fails with its message; a case with missing shared da
   fs::remove_all(o.out_dir);
 }
 
+TEST_CASE("a whole-budget simulation runs after the others, on all threads") {
+  // Two tiny 2D runs: side by side each would get one of the two threads; the whole-budget one runs after
+  // the other, on both (run.json records the threads a run used).
+  auto o = toy_options("whole");
+  auto sim_case = [](const std::string& id, bool whole, int threads) {
+    v::Case c;
+    c.id = "toy." + id, c.group = "toy", c.title = id;
+    c.sims = {{id, v::sph::config("box:L=0.6,B=0.6,H=0.6", 0.3, 2, 0.05, 0.05), whole}};
+    c.run = [id, threads](const v::CaseEnv& env) {
+      v::CaseOutput out;
+      const double used = env.sim(id).run_json.at("config").at("threads").get<double>();
+      out.rows.push_back(v::abs_row("threads", used, threads, 0.0, "", "runner"));
+      return out;
+    };
+    return c;
+  };
+  const auto rep = v::run_cases({sim_case("whole", true, 2), sim_case("slot", false, 1)}, o);
+  REQUIRE(rep.cases.size() == 2);
+  CHECK(rep.cases[0].status == v::Status::Pass);
+  CHECK(rep.cases[1].status == v::Status::Pass);
+  const auto t_whole = fs::last_write_time(o.out_dir / "runs/whole/run.json"),
+             t_slot = fs::last_write_time(o.out_dir / "runs/slot/run.json");
+  CHECK(t_whole > t_slot);
+  fs::remove_all(o.out_dir);
+}
+
 TEST_CASE("--only: globs, substrings, comma lists") {
   CHECK(v::matches_only("sph.box2d.decay", ""));
   CHECK(v::matches_only("sph.box2d.decay", "box2d"));
@@ -191,9 +218,9 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
     for (const auto& c : cs) found = found || c.id == id;
     return found;
   };
-  for (const char* id :
-       {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.hydrostatic",
-        "sph.cyl3d.hydrostatic", "sph.kernel", "sph.box2d.threads", "sph.box2d.resume", "kobe.box2d"})
+  for (const char* id : {"spectra.F1-peer", "analytic.table2", "sph.box2d.decay", "sph.box3d.hydrostatic",
+                         "sph.cyl3d.hydrostatic", "sph.box3d.decay-h", "sph.kernel", "sph.box2d.threads",
+                         "sph.box2d.resume", "kobe.box2d"})
     CHECK_MESSAGE(has(q, id), id);
   // A simulation id shared by two cases must mean the same configuration (the runner refuses otherwise).
   for (const auto* cat : {&q, &f}) {
@@ -205,9 +232,30 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
         CHECK_MESSAGE((fresh || it->second == cfg), s.id);
       }
   }
-  // 3D free decay and the cubic-spline rest case: full only (quick's budget; see cases_sph.cpp).
+  // 3D free decay at the paper's coefh and the cubic-spline rest case: full only (quick's budget; see
+  // cases_sph.cpp).
   for (const char* id : {"sph.box3d.decay", "sph.cyl3d.decay", "sph.box3d.hydrostatic-cubic"})
     CHECK_MESSAGE(has(f, id), id);
+}
+
+TEST_CASE("free-decay analysis of a fast decay needs the lower hysteresis") {
+  // zeta 0.25 (the 3D coarse decay's order): half-cycle peaks 1, 0.44, 0.20, 0.088 of the first. The default
+  // hysteresis (10 % of the maximum) confirms three half cycles: two crossings, no period. At 5 % the fourth
+  // counts: three crossings, the period and the log decrement of the two full half cycles.
+  const double T = 1.0, zeta = 0.25, wd = 2 * slosh::kPi / T, w = wd / std::sqrt(1 - zeta * zeta);
+  std::vector<double> t, y;
+  for (int i = 0; i <= 300; ++i) {  // 0.5 .. 2.0 s, as the released tilt from T1/2
+    t.push_back(0.5 + 0.005 * i);
+    y.push_back(-0.02 * std::exp(-zeta * w * (t.back() - 0.5)) * std::cos(wd * (t.back() - 0.5)) +
+                2e-5 * std::sin(91.0 * t.back()));
+  }
+  const auto f10 = v::fit_free_decay(t, y);
+  CHECK(f10.crossings.size() == 2);
+  CHECK(std::isnan(f10.period));
+  const auto f5 = v::fit_free_decay(t, y, 0.05);
+  REQUIRE(f5.crossings.size() == 3);
+  CHECK(f5.period == doctest::Approx(T).epsilon(2e-3));
+  CHECK(f5.damping == doctest::Approx(zeta).epsilon(0.02));
 }
 
 TEST_CASE("free-decay analysis recovers the period and damping of a damped cosine") {

@@ -198,12 +198,12 @@ std::vector<double> antisymmetric(const Probes& p) {
   return s;
 }
 
-DecayFit fit_released_tilt(const Probes& p, double T1) {
+DecayFit fit_released_tilt(const Probes& p, double T1, double hysteresis) {
   std::vector<double> t, s;
   const auto a = antisymmetric(p);
   for (std::size_t i = 0; i < p.t.size(); ++i)
     if (p.t[i] >= 0.5 * T1) t.push_back(p.t[i]), s.push_back(a[i]);
-  return fit_free_decay(t, s);
+  return fit_free_decay(t, s, hysteresis);
 }
 
 double j1p_zero(int n) {

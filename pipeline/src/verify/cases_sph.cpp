@@ -1,7 +1,7 @@
 // SPH verification cases (solver.md §6): hydrostatic tank at rest; free decay of a first-mode tilt (period
 // against the linear period, logarithmic-decrement damping against water's 0.5 %, convergence over three
 // resolutions); small-amplitude harmonic forcing against the analytic modal solution.
-// Resolutions per level are chosen for the budgets (quick: CI, <= 6 min on 2 cores; full: <= 2 h) and
+// Resolutions per level are chosen for the budgets (quick: CI, <= 8 min on 2 cores; full: <= 2 h) and
 // recorded in each case's settings.
 #include <algorithm>
 #include <cmath>
@@ -116,6 +116,9 @@ struct DecaySpec {
   std::vector<double> dxs;  ///< coarse to fine
   std::string tol_source;
   double coefh = 0.92;  ///< the paper's; h = coefh sqrt(dim) dx
+  /// Zero-crossing hysteresis of the fit, fraction of max|y| (fit_free_decay); lower for a fast decay.
+  double hysteresis = 0.1;
+  bool whole_budget = false;  ///< the runs take all threads, after the rest (SimRequest::whole_budget)
 };
 
 /// Free decay of a released first-mode tilt (--initial-tilt, wall amplitude A), released from rest. Probe
@@ -185,7 +188,7 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
   for (double dx : s.dxs) {
     const auto cfg = decay_config(s, dx);
     const SimRun& r = env.sim(sim_id(cfg, "decay"));
-    fits.push_back(fit_released_tilt(r.probes, sph::linear_period(cfg)));
+    fits.push_back(fit_released_tilt(r.probes, sph::linear_period(cfg), s.hysteresis));
     t_lin.push_back(sph::linear_period(cfg));
     p.series.push_back(series(fmt::format("SPH dx = {} m", dx), r.probes.t, antisymmetric(r.probes)));
     sph::mass_rows(r, out.rows, fmt::format("dx = {} m", dx));
@@ -207,6 +210,7 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
                   {"fill_m", s.fill},
                   {"dim", s.dim},
                   {"amplitude_m", s.amplitude},
+                  {"crossing_hysteresis", s.hysteresis},
                   {"resolutions", res}};
   return out;
 }
@@ -219,10 +223,15 @@ Case decay_case(const DecaySpec& s) {
                         s.dim, s.tank, s.coefh == 0.92 ? "" : fmt::format(", coefh {}", s.coefh));
   for (double dx : s.dxs) {
     const auto cfg = decay_config(s, dx);
-    c.sims.push_back({sim_id(cfg, "decay"), cfg});
+    c.sims.push_back({sim_id(cfg, "decay"), cfg, s.whole_budget});
   }
-  c.settings = {{"tank", s.tank}, {"fill_m", s.fill},           {"dim", s.dim},
-                {"dx_m", s.dxs},  {"amplitude_m", s.amplitude}, {"coefh", s.coefh}};
+  c.settings = {{"tank", s.tank},
+                {"fill_m", s.fill},
+                {"dim", s.dim},
+                {"dx_m", s.dxs},
+                {"amplitude_m", s.amplitude},
+                {"coefh", s.coefh},
+                {"crossing_hysteresis", s.hysteresis}};
   c.run = [s](const CaseEnv& env) { return run_decay(env, s); };
   return c;
 }
@@ -345,12 +354,31 @@ std::vector<Case> sph_cases(Level level) {
                "2 % (solver.md §6 test 4, L/dx >= 60)"};
   if (!quick) d2.dxs = {0.015, 0.01, 0.0075};
   cs.push_back(decay_case(d2));
-  // 3D decay, full level only. The boxes are wide: in a box 8 particles wide (the 2D tank made 3D, 0.12 m
-  // at dx 0.015 m) the side walls' dynamic-boundary layers kill the tilt within one period; 24 particles
-  // wide (0.36 m) it oscillates. Both still fail 3 %: -8.2 % and -7.2 % at L/dx = 40 (zeta 0.18), the 2D
-  // error at the same L/h (h = 1.59 dx in 3D, 1.30 dx in 2D: 2D gives -4.9 % at L/dx = 40 = L/h 31 and
-  // extrapolates to -8.5 % at L/h 25). Measured: with h = 1.30 dx (coefh 0.75) the 3D period is within
-  // 1 %. The tests keep the paper's coefh; see the issue note.
+  // 3D decay. The boxes are wide: in a box 8 particles wide (the 2D tank made 3D, 0.12 m at dx 0.015 m) the
+  // side walls' dynamic-boundary layers kill the tilt within one period; 24 particles wide (0.36 m) it
+  // oscillates (16 wide, 0.24 m: zeta 0.27, -3.2 %). At the paper's coefh (full level) the period is -8.2 %
+  // and -7.2 % at L/dx = 40 (zeta 0.18): the 2D error at the same L/h (h = 1.59 dx in 3D, 1.30 dx in 2D; 2D
+  // gives -4.9 % at L/h 31 and extrapolates to -8.5 % at L/h 25); 3 % needs L/dx ~ 60-73, too slow for CI.
+  // `sph.box3d.decay-h` runs the same box at the 2D case's h = 1.30 dx (coefh 0.75, ~74 neighbours), a
+  // stated deviation from the paper's coefh that isolates the 3D solver from the coarser 3D h: quick at
+  // L/dx = 40 (solver.md §6 test 4: 3 % in 3D coarse), full adds L/dx = 60 (2 %). At L/dx = 30 it is
+  // overdamped (zeta ~ 0.4, -12 %). Damped at zeta ~ 0.2, the L/dx = 40 run's fourth half cycle from T1/2
+  // peaks at 8 % of the first: the fit's hysteresis is 5 % (10 % finds two crossings, no period). Its runs
+  // take both cores after the rest (one core: 10 min, the quick level's whole wall time).
+  DecaySpec dh{"sph.box3d.decay-h",
+               "box:L=0.6,B=0.36,H=0.3",
+               0.2,
+               0.03,
+               2.0,
+               0.03,
+               3,
+               {0.015},
+               "3 % (solver.md §6 test 4, 3D coarse), at the 2D case's h/dx"};
+  dh.coefh = 0.75, dh.hysteresis = 0.05, dh.whole_budget = true;
+  if (!quick)
+    dh.dxs = {0.015, 0.01}, dh.finest_rtol = 0.02,
+    dh.tol_source = "2 % (solver.md §6 test 4, L/dx >= 60), at the 2D case's h/dx";
+  cs.push_back(decay_case(dh));
   if (!quick) {
     cs.push_back(decay_case({"sph.box3d.decay",
                              box3d,
@@ -371,20 +399,6 @@ std::vector<Case> sph_cases(Level level) {
                              3,
                              {0.02, 0.015},
                              "3 % (solver.md §6 test 4, 3D)"}));
-    // The same at L/dx = 60 with the 2D case's h = 1.30 dx (coefh 0.75, ~74 neighbours), a stated deviation
-    // from the paper's coefh: it isolates the 3D solver from the coarser 3D h. Measured by the harness's fit
-    // on a standalone run: -0.23 %, zeta 0.149 (26 min on 2 cores).
-    DecaySpec dh{"sph.box3d.decay-h",
-                 "box:L=0.6,B=0.36,H=0.3",
-                 0.2,
-                 0.03,
-                 2.0,
-                 0.02,
-                 3,
-                 {0.01},
-                 "2 % (solver.md §6 test 4, L/dx >= 60), at the 2D case's h/dx"};
-    dh.coefh = 0.75;
-    cs.push_back(decay_case(dh));
     cs.push_back(decay_case({"sph.cyl3d.decay",
                              cyl,
                              0.6,

@@ -65,7 +65,7 @@ std::vector<double> antisymmetric(const Probes& p);
 /// and a one-period moving average of an oscillation damped at zeta ~ 0.1 is not zero, so subtracting it
 /// shifts the crossings (measured on the 2D L/dx = 60 run: period -3.8 % detrended, -1.6 % as is). The first
 /// half period is the release of a staircase tilt, not a clean mode.
-DecayFit fit_released_tilt(const Probes& p, double T1);
+DecayFit fit_released_tilt(const Probes& p, double T1, double hysteresis = 0.1);
 
 /// The n-th zero of J1'(x) by bisection (std::cyl_bessel_j; independent of analytic/'s GSL root finder).
 double j1p_zero(int n);

@@ -87,16 +87,18 @@ json sim_output(const fs::path& out_dir, const std::string& id, const solver::Ru
           {"boundary", s.particles.boundary}};
 }
 
-Task make_sim_task(const SimRequest& req, const fs::path& out_dir, const std::string& build) {
+/// The task of one simulation. `whole`: a whole-budget run (SimRequest::whole_budget) on `threads` threads,
+/// scheduled as a light task after the heavy work; otherwise a heavy task in its slot's arena.
+Task make_sim_task(const SimRequest& req, const fs::path& out_dir, const std::string& build, int threads) {
   Task t;
   t.id = sim_task(req.id);
   t.kind = "verify-sim";
-  t.heavy = true;
+  t.heavy = !req.whole_budget;
   t.inputs = {{"build", build}, {"config", sim_config_json(req.config)}};
-  t.run = [req, out_dir](Context& ctx) {
+  t.run = [req, out_dir, threads](Context& ctx) {
     solver::SimulationConfig cfg = req.config;
     cfg.out_dir = out_dir / "runs" / req.id;
-    cfg.threads = ctx.threads();
+    cfg.threads = req.whole_budget ? std::max(ctx.threads(), threads) : ctx.threads();
     cfg.quiet = true;
     std::error_code ec;
     fs::remove_all(cfg.out_dir, ec);  // a fresh run: no stale probes or checkpoint of other inputs
@@ -236,8 +238,9 @@ CaseResult collect(const Case& c, const RunSummary& s) {
   return r;
 }
 
-void add_sims(TaskGraph& g, const Case& c, const fs::path& out, const std::string& build,
-              std::map<std::string, json>& seen) {
+/// Adds the case's simulations not yet in the graph; whole-budget ones go to `whole` (added later, chained).
+void add_sims(TaskGraph& g, const Case& c, const fs::path& out, const std::string& build, int threads,
+              std::map<std::string, json>& seen, std::vector<Task>& whole) {
   for (const auto& s : c.sims) {
     const json cfg = sim_config_json(s.config);
     if (auto it = seen.find(s.id); it != seen.end()) {
@@ -246,8 +249,20 @@ void add_sims(TaskGraph& g, const Case& c, const fs::path& out, const std::strin
       continue;
     }
     seen[s.id] = cfg;
-    g.add(make_sim_task(s, out, build));
+    if (s.whole_budget)
+      whole.push_back(make_sim_task(s, out, build, threads));
+    else
+      g.add(make_sim_task(s, out, build, threads));
   }
+}
+
+/// Adds t after every task in `after` (and then appends it there): a chain behind the heavy work.
+void add_chained(TaskGraph& g, Task t, std::vector<std::string>& after) {
+  for (const auto& id : after)
+    if (id != t.id && std::find(t.deps.begin(), t.deps.end(), id) == t.deps.end()) t.deps.push_back(id);
+  after.push_back(t.id);
+  t.runs_after_failure = true;  // a failed simulation elsewhere must not skip it
+  g.add(std::move(t));
 }
 
 }  // namespace
@@ -273,13 +288,15 @@ VerifyReport run_cases(const std::vector<Case>& cases, const VerifyOptions& o) {
   std::size_t heavy = 0;
   std::vector<std::string> heavy_ids;  // what exclusive cases wait for
   std::vector<const Case*> exclusive;
+  std::vector<Task> whole;  // whole-budget simulations
   for (const auto& c : cases) {
     if (const auto m = missing_shared(c, shared); !m.empty()) {
       skipped[c.id] = "skipped: " + m + " not found (set SLOSH_SHARED_DIR or --shared)";
       continue;
     }
-    add_sims(g, c, o.out_dir, build, seen);
-    for (const auto& s : c.sims) heavy_ids.push_back(sim_task(s.id));
+    add_sims(g, c, o.out_dir, build, threads, seen, whole);
+    for (const auto& s : c.sims)
+      if (!s.whole_budget) heavy_ids.push_back(sim_task(s.id));
     heavy += c.sims.size() + (c.heavy ? 1 : 0);
     if (c.exclusive) {
       exclusive.push_back(&c);
@@ -288,14 +305,9 @@ VerifyReport run_cases(const std::vector<Case>& cases, const VerifyOptions& o) {
     g.add(make_case_task(c, oo, shared, build));
     if (c.heavy) heavy_ids.push_back(case_task(c.id));
   }
-  for (const Case* c : exclusive) {  // in a chain, after all other heavy work
-    Task t = make_case_task(*c, oo, shared, build);
-    for (const auto& id : heavy_ids)
-      if (std::find(t.deps.begin(), t.deps.end(), id) == t.deps.end()) t.deps.push_back(id);
-    heavy_ids.push_back(t.id);
-    t.runs_after_failure = true;  // a failed simulation elsewhere must not skip it
-    g.add(std::move(t));
-  }
+  // In a chain after all other heavy work: the whole-budget simulations, then the exclusive cases.
+  for (auto& t : whole) add_chained(g, std::move(t), heavy_ids);
+  for (const Case* c : exclusive) add_chained(g, make_case_task(*c, oo, shared, build), heavy_ids);
   // SPH runs are single-threaded tasks side by side (more throughput than one run on all cores for these
   // small particle counts); with fewer runs than cores each gets a share.
   LocalExecutorOptions eo;

@@ -125,6 +125,9 @@ Health read_health(const std::filesystem::path& csv);
 struct SimRequest {
   std::string id;                   ///< file-name safe, unique per configuration ("box2d-decay-dx0.05")
   solver::SimulationConfig config;  ///< out_dir and threads are set by the runner
+  /// Runs alone on all threads, after the other simulations and heavy cases (before the exclusive cases): for
+  /// a run much longer than the rest, whose single-thread wall time would otherwise be the level's.
+  bool whole_budget = false;
 };
 
 /// What a running case sees.
@@ -153,7 +156,7 @@ struct Case {
   std::function<CaseOutput(const CaseEnv&)> run;
 };
 
-/// The catalogue of a level (every group). The quick level is what CI runs (budget: <= 6 min on 2 cores).
+/// The catalogue of a level (every group). The quick level is what CI runs (budget: <= 8 min on 2 cores).
 /// `shared`: where records are read from when the catalogue is built (empty: default_shared_dir()).
 std::vector<Case> catalogue(Level level, const std::filesystem::path& shared = {});
 /// The groups, each a self-contained list (used by catalogue()).
