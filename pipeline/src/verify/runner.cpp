@@ -87,8 +87,8 @@ json sim_output(const fs::path& out_dir, const std::string& id, const solver::Ru
           {"boundary", s.particles.boundary}};
 }
 
-/// The task of one simulation. `whole`: a whole-budget run (SimRequest::whole_budget) on `threads` threads,
-/// scheduled as a light task after the heavy work; otherwise a heavy task in its slot's arena.
+/// The task of one simulation: a heavy task on its slot's threads, or for a whole-budget run
+/// (SimRequest::whole_budget) a light task, chained after the heavy work, on `threads` threads.
 Task make_sim_task(const SimRequest& req, const fs::path& out_dir, const std::string& build, int threads) {
   Task t;
   t.id = sim_task(req.id);
