@@ -167,41 +167,11 @@ struct Grid {
         }
     }
   }
-  static_assert(kRows <= 32, "rows_in_reach: one bit per row");
-  /// Bit r is set where row r of cell c (as rows() numbers them) can hold a particle closer than `reach` to
-  /// x: the row's cross-section (y-z in 3D, z in 2D; the cells as sorted, grown by disp, the bound on any
-  /// particle's move since) comes closer than reach. The other rows hold only candidates the support test
-  /// rejects: with reach a little above 2h, skipping them changes no neighbour list (3D: 14 % fewer
-  /// candidates, mostly the 4 corner rows).
-  std::uint32_t rows_in_reach(const std::array<int, D>& c, const Vec<D>& x, double reach) const {
-    auto gap = [&](int d, int k) {
-      const double a = lo[d] + k * cell - disp, b = a + cell + 2 * disp;
-      return x[d] < a ? a - x[d] : x[d] > b ? x[d] - b : 0.0;
-    };
-    const double r2 = reach * reach;
-    std::uint32_t m = 0;
-    int r = 0;
-    for (int dz = -kReach; dz <= kReach; ++dz) {
-      const double gz = gap(D - 1, c[D - 1] + dz);
-      if constexpr (D == 2) {
-        m |= gz * gz < r2 ? 1u << r : 0u, ++r;
-      } else {
-        for (int dy = -kReach; dy <= kReach; ++dy, ++r) {
-          const double gy = gap(1, c[1] + dy);
-          m |= gy * gy + gz * gz < r2 ? 1u << r : 0u;
-        }
-      }
-    }
-    return m;
-  }
-  /// The particle index ranges [first, end) of the neighbour rows of cell c whose bit is set in `mask`, from
-  /// `start` (fstart or bstart), in row order; returns how many.
-  std::size_t ranges(const std::array<std::size_t, 2 * kRows>& rw, std::uint32_t mask,
-                     const std::vector<std::uint32_t>& start, std::array<std::size_t, 2 * kRows>& out) const {
-    std::size_t k = 0;
-    for (int r = 0; r < kRows; ++r)
-      if (mask >> r & 1u) out[2 * k] = start[rw[2 * r]], out[2 * k + 1] = start[rw[2 * r + 1] + 1], ++k;
-    return k;
+  /// The particle index ranges [first, end) of the neighbour rows of cell c, from `start` (fstart or
+  /// bstart).
+  void ranges(const std::array<std::size_t, 2 * kRows>& rw, const std::vector<std::uint32_t>& start,
+              std::array<std::size_t, 2 * kRows>& out) const {
+    for (int r = 0; r < kRows; ++r) out[2 * r] = start[rw[2 * r]], out[2 * r + 1] = start[rw[2 * r + 1] + 1];
   }
   std::size_t bytes() const {
     return (fstart.capacity() + bstart.capacity() + key.capacity() + perm.capacity() + count.capacity()) *

@@ -15,27 +15,15 @@ using Rows = std::array<std::size_t, 2 * Grid<D>::kRows>;
 /// Runs op over the neighbour rows of one cell, from the particles indexed by `start` (fstart or bstart).
 /// (Cutting the rows per particle to the sphere of reach halves the candidates but measured 15 % slower:
 /// short ranges.)
-/// `mask`: the rows in reach of the particle (Grid::rows_in_reach).
 template <int D, bool Moving, class P, class Op, class Acc>
-[[gnu::always_inline]] inline void gather(const Grid<D>& g, const Rows<D>& rows, std::uint32_t mask,
+[[gnu::always_inline]] inline void gather(const Grid<D>& g, const Rows<D>& rows,
                                           const std::vector<std::uint32_t>& start,
                                           const std::array<const P*, D>& xb, const std::array<P, D>& xa,
                                           P rc2, const Op& op, Acc& acc, bool avx512 = false) {
   Rows<D> rg;
-  const std::size_t n = g.ranges(rows, mask, start, rg);
-  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, n, xa, rc2, op, acc, avx512);
+  g.ranges(rows, start, rg);
+  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, avx512);
 }
-
-/// Particle i's position in double.
-template <int D>
-inline Vec<D> position(const std::array<std::vector<double>, D>& x, std::size_t i) {
-  Vec<D> v;
-  for (int d = 0; d < D; ++d) v[d] = x[d][i];
-  return v;
-}
-
-/// The row-skipping reach: 2h and a margin (1e-4 relative) far above the float rounding of r^2 (1e-6).
-inline double row_reach(const Params& p) { return std::sqrt(p.rc2) * (1.0 + 1e-4); }
 
 // The rate loop is compiled for AVX-512 and AVX2 besides the portable baseline and the best the CPU supports
 // is chosen at load time (GCC function multi-versioning), unless the whole build targets the build machine
@@ -72,23 +60,20 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   const PairConsts<T> pc(p), pc_wall(p.wall_pairs());
   const T rc2 = T(p.rc2);
   const bool avx512 = p.avx512;
-  const double reach = row_reach(p);
   EvalStats st;
   Rows<D> rows{};
   for (std::size_t c = lo; c < hi; ++c) {
     const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1], b0 = g.bstart[c], b1 = g.bstart[c + 1];
     if (a0 == a1 && b0 == b1) continue;
-    const auto cc = g.unlinear(c);
-    g.rows(cc, rows);
+    g.rows(g.unlinear(c), rows);
     for (std::size_t a = a0; a < a1; ++a) {
       std::array<T, D> xa;
       auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.pr[a], xa);
       op.diffuse = T(p.delta_hc0);
       typename RateOp<D, K, T, General>::Acc s{};
-      const std::uint32_t in_reach = g.rows_in_reach(cc, position<D>(f.x, a), reach);
-      gather<D, true>(g, rows, in_reach, g.fstart, fs.x, xa, rc2, op, s, avx512);
+      gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
       op.src = bs, op.p = pc_wall;
-      gather<D, false>(g, rows, in_reach, g.bstart, bs.x, xa, rc2, op, s, avx512);
+      gather<D, false>(g, rows, g.bstart, bs.x, xa, rc2, op, s, avx512);
       // Body forces in the tank frame: gravity and f_frame = -a_g along x (solver.md, Excitation).
       double amag = 0.0, umag = 0.0, check = 0.0;
       for (int d = 0; d < D; ++d) {
@@ -115,8 +100,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       std::array<T, D> xa;
       const auto op = op_at<D, K, T, General, false>(pc, sim.ker, fs, bs, a, bd.pr[a], xa);
       typename RateOp<D, K, T, General>::Acc s{};
-      const std::uint32_t in_reach = g.rows_in_reach(cc, position<D>(bd.x, a), reach);
-      gather<D, true>(g, rows, in_reach, g.fstart, fs.x, xa, rc2, op, s, avx512);
+      gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
       bd.drho[a] = lane_sum(s.cont);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
     }
@@ -167,22 +151,20 @@ void Sim<D>::shepard_k() {
   // rho_a <- sum m W / sum (m/rho) W over all neighbours, self included (Shepard filter); liquid only.
   const Source<D> fs = source(f), bs = source(bd);
   auto& out = f.drho;  // scratch: the rates are recomputed before they are used
-  const double reach = row_reach(p);
   parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     Rows<D> rows{};
     for (std::size_t c = lo; c < hi; ++c) {
       const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1];
       if (a0 == a1) continue;
-      const auto cc = g.unlinear(c);
-      g.rows(cc, rows);
+      g.rows(g.unlinear(c), rows);
       for (std::size_t a = a0; a < a1; ++a) {
         ShepardOp<D, K> op{p, ker, fs};
-        const Vec<D> xa = position<D>(f.x, a);
+        Vec<D> xa;
+        for (int d = 0; d < D; ++d) xa[d] = f.x[d][a];
         typename ShepardOp<D, K>::Acc s{};
-        const std::uint32_t in_reach = g.rows_in_reach(cc, xa, reach);
-        gather<D, true>(g, rows, in_reach, g.fstart, fs.x, xa, p.rc2, op, s);
+        gather<D, true>(g, rows, g.fstart, fs.x, xa, p.rc2, op, s);
         op.src = bs;
-        gather<D, false>(g, rows, in_reach, g.bstart, bs.x, xa, p.rc2, op, s);
+        gather<D, false>(g, rows, g.bstart, bs.x, xa, p.rc2, op, s);
         out[a] = lane_sum(s.num) / lane_sum(s.den);
       }
     }

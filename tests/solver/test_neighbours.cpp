@@ -101,10 +101,7 @@ struct RecordOp {
 
 }  // namespace
 
-TEST_CASE(
-    "neighbours: the float pair loop's list (rows in reach, portable and AVX-512 compaction) equals brute "
-    "force "
-    "after a move within the skin") {
+TEST_CASE("neighbours: the float pair loop's list (portable and AVX-512 compaction) equals brute force") {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.4,H=0.5");
   c.fill = 0.3;
@@ -115,35 +112,23 @@ TEST_CASE(
   for (std::size_t i = 0; i < s.f.n; ++i)
     for (int d = 0; d < 3; ++d) s.f.x[d][i] += jitter(rng);
   s.sort_fluid(false);
-  // Then move every particle by up to 0.02 h (less than the skin/2 = 0.025 h a sort allows): the pair loop
-  // reads the cells as sorted, and the rows it skips (Grid::rows_in_reach) must allow for the move (disp).
-  std::uniform_real_distribution<double> move(-0.02 * s.p.h / std::sqrt(3.0), 0.02 * s.p.h / std::sqrt(3.0));
-  for (std::size_t i = 0; i < s.f.n; ++i)
-    for (int d = 0; d < 3; ++d) s.f.x[d][i] += move(rng);
-  s.g.disp = 0.02 * s.p.h;
   s.equation_of_state();  // fills the float position mirrors
   const Source<3, float> fs = source_f(s.f);
   const float rc2 = static_cast<float>(s.p.rc2);
   std::vector<bool> paths{false};
   if (s.p.avx512) paths.push_back(true);  // the AVX-512 compaction only where the CPU has it
   for (bool avx512 : paths) {
-    std::size_t total = 0, mismatches = 0, geometry = 0, skipped = 0;
+    std::size_t total = 0, mismatches = 0, geometry = 0;
     for (std::size_t a = 0; a < s.f.n; ++a) {
       std::array<float, 3> xa{};
       for (int d = 0; d < 3; ++d) xa[d] = s.f.xf[d][a];
-      // The cell a was sorted into (as the rate loop sees it), and the rows in reach of its position now.
-      const auto ci = static_cast<std::size_t>(
-          std::upper_bound(s.g.fstart.begin(), s.g.fstart.end(), static_cast<std::uint32_t>(a)) -
-          s.g.fstart.begin() - 1);
-      const auto cell = s.g.unlinear(ci);
+      std::array<int, 3> cell{};
+      for (int d = 0; d < 3; ++d) cell[d] = s.g.coord(s.f.x[d][a], d);
       std::array<std::size_t, 2 * Grid<3>::kRows> rows{}, rg{};
       s.g.rows(cell, rows);
-      const Vec<3> xd{s.f.x[0][a], s.f.x[1][a], s.f.x[2][a]};
-      const std::uint32_t mask = s.g.rows_in_reach(cell, xd, std::sqrt(s.p.rc2) * (1.0 + 1e-4));
-      const std::size_t nr = s.g.ranges(rows, mask, s.g.fstart, rg);
-      skipped += Grid<3>::kRows - nr;
+      s.g.ranges(rows, s.g.fstart, rg);
       RecordOp::Acc acc;
-      for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, nr, xa, rc2, RecordOp{}, acc, avx512);
+      for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, avx512);
       // Brute force in the same float arithmetic: r_ab = x_a - x_b by component, r^2 summed x, y, z.
       std::vector<std::size_t> want;
       for (std::size_t b = 0; b < s.f.n; ++b) {
@@ -164,36 +149,10 @@ TEST_CASE(
         if (!ok) ++geometry;
       }
     }
-    std::printf(
-        "float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab, %zu of %zu rows "
-        "skipped\n",
-        avx512 ? "AVX-512" : "portable", s.f.n, total, mismatches, geometry, skipped, s.f.n * Grid<3>::kRows);
+    std::printf("float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab\n",
+                avx512 ? "AVX-512" : "portable", s.f.n, total, mismatches, geometry);
     CHECK(total > 50 * s.f.n);  // a full 3D neighbourhood: not vacuous
-    CHECK(skipped > s.f.n);     // rows were skipped: the skipping is tested
     CHECK(mismatches == 0);
     CHECK(geometry == 0);
   }
-}
-
-TEST_CASE("neighbours: a row just beyond 2h is skipped, and kept once the particles may have moved (disp)") {
-  // Cells of (2h + skin) / 2 with h = 0.1 m; a particle of cell (5, 5, 5) placed 2h (1 + 0.005) from the
-  // nearest corner of its (dy, dz) = (+2, +2) row, in the y-z plane.
-  const double h = 0.1, skin = 0.005, side = (2 * h + skin) / 2;
-  Grid<3> g;
-  g.setup({0, 0, 0}, {1, 1, 1}, side, skin);
-  const std::array<int, 3> c{5, 5, 5};
-  const double corner = 7 * side, off = 2 * h * 1.005 / std::sqrt(2.0);
-  const Vec<3> x{g.lo[0] + 5.5 * side, g.lo[1] + corner - off, g.lo[2] + corner - off};
-  REQUIRE(g.coord(x[1], 1) == 5);
-  REQUIRE(g.coord(x[2], 2) == 5);
-  const double reach = 2 * h * (1 + 1e-4);
-  const int corner_row = (2 + 2) * 5 + (2 + 2), beside = (2 + 2) * 5 + (1 + 2);  // rows() order: dz, then dy
-  g.disp = 0.0;
-  const std::uint32_t still = g.rows_in_reach(c, x, reach);
-  CHECK((still >> corner_row & 1u) == 0u);
-  CHECK((still >> beside & 1u) == 1u);
-  g.disp = 0.001;  // a neighbour may have moved 1 mm towards x since the sort: the corner row is in reach
-  const std::uint32_t moved = g.rows_in_reach(c, x, reach);
-  CHECK((moved >> corner_row & 1u) == 1u);
-  CHECK((moved & still) == still);  // growing disp only adds rows
 }
