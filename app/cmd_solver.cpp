@@ -171,7 +171,8 @@ void add_solver_commands(CLI::App& app) {
                   "cylinder liquid placement: rings (conforming to the ring walls) | cartesian (paper)")
       ->capture_default_str();
   sub->add_option("--probe-inset", c.probe_inset,
-                  "wall probe lines this far inside the walls, m (0 = one smoothing length h)")
+                  "wall elevation lines this far inside the walls, m (0 = two smoothing lengths, 2h); a "
+                  "second line lies h further in, and probes.csv extrapolates both to the wall")
       ->capture_default_str();
   sub->add_option("--initial-tilt", c.initial_tilt, "initial first-mode wall amplitude A, m (free decay)")
       ->capture_default_str();

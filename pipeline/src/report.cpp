@@ -2,6 +2,7 @@
 // figures, the motions (synthetic stand-ins labelled with M, R, stress drop, kappa0, seed), the preset and
 // what it cannot resolve, how each number was made, the inputs, and the verification table (issue 7) when a
 // verify.json exists.
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -27,8 +28,8 @@ std::string md_to_html(const std::string& md) {
       for (std::string cell; std::getline(ss, cell, '|');) cells.push_back(cell);
       o << "<tr>";
       for (const auto& cell : cells) {
-        const bool bad =
-            cell.find("FAILED") != std::string::npos || cell.find("FALLBACK") != std::string::npos;
+        const bool bad = cell.find("FAILED") != std::string::npos ||
+                         cell.find("FALLBACK") != std::string::npos || cell.find("(!)") != std::string::npos;
         o << (header ? "<th>"
               : bad  ? "<td class=bad>"
                      : "<td>")
@@ -115,6 +116,41 @@ void preset_section(std::ostream& o, const Context& c, const Study& st, const st
   o << "</ul>\n";
 }
 
+/// Where the wall elevation is read, the freeboard each case actually has, and the roof impact as peak and
+/// impulse; cases the resolution cannot resolve are named (solver.md section 3).
+void measurement_section(std::ostream& o, const Context& c, const Study& st) {
+  const double h = st.solver.coefh * std::sqrt(static_cast<double>(st.solver.dim)) * st.solver.dx;
+  o << "<h2 id=measurements>Wall elevation, freeboard and roof impact</h2>\n";
+  o << fmt::format(
+      "<p>The wall elevation is read on vertical lines {0:.3f} m ({1}h, h = {2:.3f} m) and {3:.3f} m inside "
+      "the walls normal to x (central plane; cylinder: theta = 0 and pi): a line at h lies in the liquid "
+      "layer that dynamic boundary particles pin and reads 25-40 % low. The analytic model is evaluated at "
+      "the same x. Table 3's amplitude at the wall is extrapolated through the two lines as eta_w + c s^2 "
+      "(s: distance from the wall), since d eta/dx = 0 at a vertical wall. The roof force is the peak over "
+      "every time step and its impulse is summed over the steps (an impact lasts milliseconds).</p>\n",
+      st.solver.probe_inset_h * h, st.solver.probe_inset_h, h, (st.solver.probe_inset_h + 1) * h);
+  o << "<table><tr><th>case</th><th>still depth (m)</th><th>freeboard (m)</th><th>2h (m)</th>"
+       "<th>liquid volume (m^3)</th><th>max roof force (kN)</th><th>largest roof impulse (N s)</th>"
+       "<th>resolution</th></tr>\n";
+  for (const auto& k : study_cases(st)) {
+    const std::string sid = "sph/" + k.id(), cid = "compare/" + k.id();
+    if (!succeeded(c.dep_status(sid)) || !succeeded(c.dep_status(cid))) continue;
+    const auto &s = c.upstream(sid), &m = c.upstream(cid);
+    std::string flags;
+    for (const auto& f : m.value("flags", json::array())) flags += f.value("why", "") + ". ";
+    o << fmt::format(
+        "<tr><td>{}</td><td>{:.4f}</td><td>{:.4f}</td><td>{:.3f}</td><td>{:.4g}</td><td>{:.2f}</td>"
+        "<td>{:.4g} (over {:.3g} s)</td><td{}>{}</td></tr>\n",
+        html_escape(k.id()), s.value("still_depth_m", 0.0), s.value("freeboard_m", 0.0),
+        2 * s.value("h_m", 0.0), s.value("liquid_volume_m3", 0.0), m.value("sph_roof_force_max_kN", 0.0),
+        m.value("sph_roof_impulse_max_Ns", 0.0), m.value("roof_impulse_window_s", 0.0),
+        flags.empty() ? "" : " class=bad",
+        flags.empty() ? "resolved"
+                      : html_escape(flags + "The roof interacts with still water at this resolution"));
+  }
+  o << "</table>\n";
+}
+
 void verify_section(std::ostream& o, const fs::path& file) {
   // Hook for the verification harness (issue 7): its verify.json, rendered generically.
   o << "<h2 id=verification>Verification</h2>\n";
@@ -169,18 +205,17 @@ const char* kHow =
     "<li><b>Table 2</b>: first sloshing mode of exact linear potential flow, w^2 = g k tanh(k H) "
     "(analytic.md 2); "
     "SPH periods (when run) from the mean upward zero-crossing interval of a free decay.</li>"
-    "<li><b>SPH</b>: WCSPH (solver.md) over the strong-motion window, from rest, tank frame; wall elevation "
-    "on "
-    "vertical probe lines one smoothing length inside the walls (x = +/-(L/2 - h), y = 0).</li>"
+    "<li><b>SPH</b>: WCSPH (solver.md) over the strong-motion window, from rest, tank frame; the still-water "
+    "depth is the requested one exactly (the liquid layers are D / round(D/dx) apart); wall elevation on "
+    "vertical probe lines 2h and 3h inside the walls (solver.probe_inset_h, y = 0), extrapolated to the "
+    "wall as eta_w + c s^2.</li>"
     "<li><b>Analytic</b>: Veletsos (1984) modal time history on the same window from rest, evaluated at the "
-    "SPH "
-    "probe's x position.</li>"
-    "<li><b>Table 1</b>: Pearson correlation of SPH and analytic elevation at the +x probe over the "
-    "simulated window "
-    "(SPH linearly interpolated onto the motion's samples).</li>"
-    "<li><b>Table 3</b>: maximum over both wall probes of the SPH elevation above the still level; roof "
-    "force = max "
-    "upward force of the liquid on the roof particles (momentum-consistent pair forces).</li>"
+    "SPH probe's x position (and at the wall for Table 3).</li>"
+    "<li><b>Table 1</b>: Pearson correlation of SPH and analytic elevation at the +x probe line over the "
+    "simulated window (SPH linearly interpolated onto the motion's samples).</li>"
+    "<li><b>Table 3</b>: maximum over both walls of the SPH elevation above the still level, extrapolated to "
+    "the wall; roof force = max upward force of the liquid on the roof particles over every time step "
+    "(momentum-consistent pair forces); cells the resolution cannot resolve are flagged (!).</li>"
     "<li>The paper's values (paper.md) are printed beside ours; nothing is tuned to match them.</li></ul>\n";
 
 }  // namespace
@@ -199,7 +234,7 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
          .kind = "report",
          .deps = deps,
          .inputs = in,
-         .version = "1",
+         .version = "2",
          .runs_after_failure = true,
          .run = [st, deps, verify](Context& c) {
            std::vector<std::string> fd;
@@ -231,6 +266,7 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
                o << "<p class=bad>" << t << " missing: " << html_escape(c.dep_error(t)) << "</p>\n";
            }
            motions_section(o, c, st);
+           measurement_section(o, c, st);
            preset_section(o, c, st, fd);
            o << "<h2 id=figures>Figures</h2>\n";
            for (const auto& d : deps) {

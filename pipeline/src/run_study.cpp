@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <set>
 #include <thread>
 
 #include <fmt/format.h>
@@ -108,6 +109,21 @@ void print_plan(const Study& st, const TaskGraph& g, int threads, int per_case, 
         measured > 0 ? "measured by the earlier SPH runs in this OUT" : "the built-in estimate");
 }
 
+/// A freeboard below 2h is announced before anything runs, once per tank and fill (and flagged again in
+/// Table 3 and the report).
+void warn_resolution(const Study& st, const TaskGraph& g) {
+  std::set<std::string> seen;
+  for (const auto& p : detail::sph_plan(st)) {
+    const std::string id = p["case"].get<std::string>(), why = p["resolution_limit"].get<std::string>();
+    const std::string tank_fill = id.substr(0, id.rfind('-'));
+    if (why.empty() || !g.contains("sph/" + id) || !seen.insert(tank_fill).second) continue;
+    std::fprintf(stderr,
+                 "slosh: WARNING: cases %s-*: %s: the roof interacts with still water at this resolution "
+                 "(Table 3 and the report flag these cells)\n",
+                 tank_fill.c_str(), why.c_str());
+  }
+}
+
 void print_summary(const RunSummary& s, const fs::path& out, bool quiet) {
   std::size_t ran = s.count(TaskStatus::Done), reused = s.count(TaskStatus::Reused);
   std::fprintf(stderr,
@@ -142,6 +158,7 @@ int run_study(const StudyRunOptions& o) {
                    "slosh: WARNING: %s: record file not found; using its SYNTHETIC FALLBACK (marked in the "
                    "manifest, tables and report). Give --records DIR to use the real record.\n",
                    g.task(i).id.c_str());
+  warn_resolution(st, g);
   if (!o.quiet || o.dry_run) print_plan(st, g, threads, threads / slots, o.out_dir / "manifest.json");
   if (o.dry_run) {
     for (std::size_t i : g.topological_order()) std::printf("%s\n", g.task(i).id.c_str());

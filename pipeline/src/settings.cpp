@@ -148,6 +148,7 @@ std::vector<Field> make_fields() {
       field("solver.cfl", &S::solver, &SolverSettings::cfl),
       field("solver.boundary_layers", &S::solver, &SolverSettings::boundary_layers),
       field("solver.cylinder_liquid", &S::solver, &SolverSettings::cylinder_liquid),
+      field("solver.probe_inset_h", &S::solver, &SolverSettings::probe_inset_h),
       field("solver.output_dt", &S::solver, &SolverSettings::output_dt),
       field("solver.vtk_dt", &S::solver, &SolverSettings::vtk_dt),
       field("solver.pressure_times", &S::solver, &SolverSettings::pressure_times),

@@ -18,9 +18,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double probe_x(const Tank& t, const SolverSettings& s) {
-  // solver.md section 3: the wall probe line lies one smoothing length inside the inner surface.
-  return t.half_extent_x() - s.coefh * std::sqrt(static_cast<double>(s.dim)) * s.dx;
+/// Where the study reads the wall elevation (solver.md section 3): two lines 2h and 3h inside the walls
+/// (probe_inset_h h and one h further in) and the wall itself, x measured from the tank centre, m.
+struct ProbeLines {
+  double h = 0, inner = 0, outer = 0, wall = 0;
+};
+ProbeLines probe_lines(const Tank& t, const SolverSettings& s) {
+  ProbeLines p;
+  p.h = s.coefh * std::sqrt(static_cast<double>(s.dim)) * s.dx;
+  p.wall = t.half_extent_x();
+  p.inner = p.wall - s.probe_inset_h * p.h;
+  p.outer = p.inner - p.h;
+  return p;
 }
 
 struct Window {
@@ -68,6 +77,7 @@ solver::SimulationConfig base_config(const Tank& tank, double fill, const Solver
   c.cfl = s.cfl;
   c.boundary_layers = s.boundary_layers;
   c.cylinder_liquid = s.cylinder_liquid;
+  c.probe_inset = s.probe_inset_h * c.smoothing_length();
   c.output_dt = s.output_dt;
   c.vtk_dt = s.vtk_dt;
   c.checkpoint_minutes = s.checkpoint_minutes;
@@ -107,9 +117,12 @@ json run_analytic(Context& c, const Study& st, const CaseId& k) {
   analytic::ModalOptions opt;
   opt.modes = st.analytic.modes;
   opt.damping = st.analytic.damping;
-  const double xp = probe_x(tk, st.solver);
-  const auto pos = analytic::wall_elevation(tk, k.fill, ag, opt, xp, 0.0);
-  const auto neg = analytic::wall_elevation(tk, k.fill, ag, opt, -xp, 0.0);
+  const ProbeLines pl = probe_lines(tk, st.solver);
+  // At the same x as each SPH reading (solver.md section 3): the two lines, and the wall.
+  const auto pos = analytic::wall_elevation(tk, k.fill, ag, opt, pl.inner, 0.0);
+  const auto neg = analytic::wall_elevation(tk, k.fill, ag, opt, -pl.inner, 0.0);
+  const auto pos2 = analytic::wall_elevation(tk, k.fill, ag, opt, pl.outer, 0.0);
+  const auto neg2 = analytic::wall_elevation(tk, k.fill, ag, opt, -pl.outer, 0.0);
   const auto full = analytic::modal_time_history(tk, k.fill, ag, opt);
   const std::string rel = "cases/" + k.id() + "/analytic.csv";
   double peak = 0, peak_wall = 0;
@@ -119,19 +132,24 @@ json run_analytic(Context& c, const Study& st, const CaseId& k) {
         "window {} s + {} s\n",
         opt.modes, opt.damping, tk.spec(), k.fill, k.motion, w.start, w.duration);
     o << fmt::format(
-        "# eta_probe_*: free-surface elevation m at x = +/-{:.4f} m, y = 0 (the SPH probe lines); "
-        "eta_wall_*: at the walls x = +/-{} m; base_shear_N: force on the liquid along +x, N\n",
-        xp, tk.half_extent_x());
-    o << "t_s,ag_m_s2,eta_probe_pos_m,eta_probe_neg_m,eta_wall_pos_m,eta_wall_neg_m,base_shear_N\n";
+        "# eta_probe_*: free-surface elevation m at x = +/-{:.4f} m, y = 0 (the SPH probe lines, {:.4f} m "
+        "inside the walls); eta_outer_*: at x = +/-{:.4f} m (the SPH outer lines); eta_wall_*: at the walls "
+        "x = +/-{} m; base_shear_N: force on the liquid along +x, N\n",
+        pl.inner, pl.wall - pl.inner, pl.outer, pl.wall);
+    o << "t_s,ag_m_s2,eta_probe_pos_m,eta_probe_neg_m,eta_wall_pos_m,eta_wall_neg_m,base_shear_N,"
+         "eta_outer_pos_m,eta_outer_neg_m\n";
     for (std::size_t i = 0; i < pos.size(); ++i) {
       peak = std::max({peak, pos[i], neg[i]});
       peak_wall = std::max({peak_wall, full.eta_pos[i], full.eta_neg[i]});
-      o << fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", ag.time(i), ag.values[i], pos[i],
-                       neg[i], full.eta_pos[i], full.eta_neg[i], full.base_shear[i]);
+      o << fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e}\n", ag.time(i),
+                       ag.values[i], pos[i], neg[i], full.eta_pos[i], full.eta_neg[i], full.base_shear[i],
+                       pos2[i], neg2[i]);
     }
   });
   return {{"files", {rel}},
-          {"probe_x_m", xp},
+          {"probe_x_m", pl.inner},
+          {"probe_x_outer_m", pl.outer},
+          {"probe_inset_m", pl.wall - pl.inner},
           {"eta_probe_max_m", peak},
           {"eta_wall_max_m", peak_wall},
           {"window_start_s", w.start},
@@ -150,6 +168,9 @@ json run_sph(Context& c, const Study& st, const CaseId& k) {
   for (double t : st.solver.pressure_times)
     if (t <= w.duration) cfg.pressure_times.push_back(t);
   const std::string dir = "cases/" + k.id();
+  if (const std::string why = resolution_limit(cfg.tank.height - cfg.fill, cfg.smoothing_length(), cfg.dx);
+      !why.empty())
+    c.warn(why + ": the roof interacts with still water at this resolution");
   const auto s = run_solver(c, cfg, dir);
   json files = {dir + "/probes.csv", dir + "/run.json"};
   json profiles = json::array();
@@ -157,6 +178,7 @@ json run_sph(Context& c, const Study& st, const CaseId& k) {
     files.push_back(dir + "/" + p.filename().string());
     profiles.push_back(dir + "/" + p.filename().string());
   }
+  const json model = json::parse(read_text_file(s.run_json)).at("model_tank");
   return {{"files", files},
           {"pressure_profiles", profiles},
           {"particles_fluid", s.particles.fluid},
@@ -165,40 +187,83 @@ json run_sph(Context& c, const Study& st, const CaseId& k) {
           {"t_end_s", s.t_end},
           {"wall_s", s.wall_s},
           {"resumed", s.resumed},
+          {"still_depth_m", model.at("still_depth_m")},
+          {"freeboard_m", model.at("freeboard_m")},
+          {"liquid_volume_m3", model.at("liquid_volume_m3")},
+          {"h_m", cfg.smoothing_length()},
           {"eta_max_m", s.eta_max_m},
+          {"eta_wall_max_m", s.eta_wall_max_m},
           {"roof_force_max_N", s.roof_force_max_N},
           {"ke_max_J_per_kg", s.ke_max_J_per_kg},
           {"window_start_s", w.start},
           {"window_s", w.duration}};
 }
 
-json run_compare(Context& c, const CaseId& k) {
+/// Largest sum of `impulse` over any `k` consecutive output intervals (the impulse of one impact).
+double max_window_sum(const std::vector<double>& impulse, std::size_t k) {
+  double best = 0, run = 0;
+  for (std::size_t i = 0; i < impulse.size(); ++i) {
+    run += impulse[i];
+    if (i >= k) run -= impulse[i - k];
+    best = std::max(best, run);
+  }
+  return best;
+}
+
+json run_compare(Context& c, const Study& st, const CaseId& k) {
   const auto an = read_csv(c.out_dir() / c.upstream("analytic/" + k.id())["files"][0].get<std::string>());
   const auto sp = read_csv(c.out_dir() / ("cases/" + k.id() + "/probes.csv"));
+  const json& sph = c.upstream("sph/" + k.id());
   // Over the simulated window: the analytic samples inside the SPH run's time span.
   std::vector<double> t, a_pos, a_neg;
+  double an_max = 0, an_wall_max = 0;
   const auto& ts = sp.col("t_s");
   for (std::size_t i = 0; i < an.rows(); ++i)
     if (an.col("t_s")[i] <= ts.back() + 1e-9) {
       t.push_back(an.col("t_s")[i]);
       a_pos.push_back(an.col("eta_probe_pos_m")[i]);
       a_neg.push_back(an.col("eta_probe_neg_m")[i]);
+      an_max = std::max({an_max, a_pos.back(), a_neg.back()});
+      an_wall_max = std::max({an_wall_max, an.col("eta_wall_pos_m")[i], an.col("eta_wall_neg_m")[i]});
     }
   const auto s_pos = interp(ts, sp.col("eta_pos_m"), t);
   const auto s_neg = interp(ts, sp.col("eta_neg_m"), t);
-  double sph_max = 0, roof_max = 0, an_max = 0;
-  for (double v : sp.col("eta_pos_m")) sph_max = std::max(sph_max, v);
-  for (double v : sp.col("eta_neg_m")) sph_max = std::max(sph_max, v);
-  for (double v : sp.col("roof_force_N")) roof_max = std::max(roof_max, v);
-  for (std::size_t i = 0; i < t.size(); ++i) an_max = std::max({an_max, a_pos[i], a_neg[i]});
+  auto max_of = [&](std::initializer_list<const char*> names) {
+    double m = 0;
+    for (const char* n : names)
+      for (double v : sp.col(n)) m = std::max(m, v);
+    return m;
+  };
+  const double sph_max = max_of({"eta_pos_m", "eta_neg_m"});
+  const double sph_wall_max = max_of({"eta_wall_pos_m", "eta_wall_neg_m"});
+  const double roof_max = max_of({"roof_force_peak_N"});
+  // The largest impulse of the roof over any window of about 0.05 s (whole output intervals).
+  const double out_dt = st.solver.output_dt;
+  const auto k_int = static_cast<std::size_t>(std::max(1L, std::lround(0.05 / out_dt)));
+  const double impulse = max_window_sum(sp.col("roof_impulse_Ns"), k_int);
   const double r_pos = pearson(s_pos, a_pos), r_neg = pearson(s_neg, a_neg);
   auto safe = [](double v) { return std::isfinite(v) ? json(v) : json(); };
+  const double freeboard = sph.at("freeboard_m").get<double>(), h = sph.at("h_m").get<double>();
+  json flags = json::array();
+  if (const std::string why = resolution_limit(freeboard, h, st.solver.dx); !why.empty())
+    flags.push_back({{"cell", "roof"}, {"why", why}});
+  if (sph_wall_max < 0.5 * st.solver.dx)
+    flags.push_back({{"cell", "amplitude"},
+                     {"why", fmt::format("not resolved at dx = {} m: amplitude {:.3f} m < dx/2", st.solver.dx,
+                                         sph_wall_max)}});
   return {{"corr_pos", safe(r_pos)},
           {"corr_neg", safe(r_neg)},
           {"samples", t.size()},
           {"sph_eta_max_m", sph_max},
           {"analytic_eta_max_m", an_max},
+          {"sph_eta_wall_max_m", sph_wall_max},
+          {"analytic_eta_wall_max_m", an_wall_max},
           {"sph_roof_force_max_kN", roof_max / 1000},
+          {"sph_roof_impulse_max_Ns", impulse},
+          {"roof_impulse_window_s", static_cast<double>(k_int) * out_dt},
+          {"freeboard_m", freeboard},
+          {"two_h_m", 2 * h},
+          {"flags", flags},
           {"window_s", t.empty() ? 0.0 : t.back()}};
 }
 
@@ -266,6 +331,7 @@ void add_period_tasks(TaskGraph& g, const StageEnv& env) {
   sin.erase("solver.pressure_times");
   for (const auto& [tank, fill] : runs) {
     json fin = {{"solver", sin},
+                {"config", base_config(st.tank(tank).tank, fill, st.solver).result_json()},
                 {"tank", st.tank(tank).tank.spec()},
                 {"fill", fill},
                 {"amplitude", st.periods.free_decay_amplitude},
@@ -285,29 +351,32 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
     const json base = {{"tank", st.tank(k.tank).tank.spec()}, {"fill", k.fill}, {"motion", k.motion}};
     json ain = base;
     ain["analytic"] = {{"modes", st.analytic.modes}, {"damping", st.analytic.damping}};
-    ain["probe"] = {{"dx", st.solver.dx},
-                    {"coefh", st.solver.coefh},
-                    {"dim", st.solver.dim},
-                    {"window", st.solver.window},
-                    {"window_start", st.solver.window_start}};
+    ain["probe"] = {{"dx", st.solver.dx},         {"coefh", st.solver.coefh},
+                    {"dim", st.solver.dim},       {"inset_h", st.solver.probe_inset_h},
+                    {"window", st.solver.window}, {"window_start", st.solver.window_start}};
     g.add({.id = "analytic/" + k.id(),
            .kind = "analytic",
            .deps = {"motion/" + k.motion},
            .inputs = ain,
+           .version = "2",
            .run = [st, k](Context& c) { return run_analytic(c, st, k); }});
     json sph_in = base;
     sph_in["solver"] = sin;
+    // Every field of the solver's configuration (defaults included), not only the study's keys.
+    sph_in["config"] = base_config(st.tank(k.tank).tank, k.fill, st.solver).result_json();
     g.add({.id = "sph/" + k.id(),
            .kind = "sph",
            .deps = {"motion/" + k.motion},
            .inputs = sph_in,
+           .version = "2",
            .heavy = true,
            .run = [st, k](Context& c) { return run_sph(c, st, k); }});
     g.add({.id = "compare/" + k.id(),
            .kind = "compare",
            .deps = {"analytic/" + k.id(), "sph/" + k.id()},
-           .inputs = base,
-           .run = [k](Context& c) { return run_compare(c, k); }});
+           .inputs = {{"case", base}, {"dx", st.solver.dx}, {"output_dt", st.solver.output_dt}},
+           .version = "2",
+           .run = [st, k](Context& c) { return run_compare(c, st, k); }});
   }
 }
 
@@ -322,7 +391,12 @@ json sph_plan(const Study& st) {
     const auto n = solver::count_particles(cfg);
     // Time step estimate: dt ~ CFL h / c0 (solver.md section 1; the force limit rarely binds at rest).
     const double dt = cfg.cfl * cfg.smoothing_length() / cfg.sound_speed();
-    out.push_back({{"case", k.id()}, {"fluid", n.fluid}, {"boundary", n.boundary}, {"dt_estimate_s", dt}});
+    out.push_back(
+        {{"case", k.id()},
+         {"fluid", n.fluid},
+         {"boundary", n.boundary},
+         {"dt_estimate_s", dt},
+         {"resolution_limit", resolution_limit(cfg.tank.height - cfg.fill, cfg.smoothing_length(), cfg.dx)}});
   }
   return out;
 }

@@ -72,8 +72,10 @@ json fig4(Context& c, const Study& st) {
 
 json fig_wall(Context& c, const Study& st, const TankSpec& t, double fill, const std::string& name) {
   Figure f;
-  f.title =
-      fmt::format("Wall elevation at x = +wall probe, {} tank, fill {} m: SPH vs analytic", t.label, fill);
+  const double h = st.solver.coefh * std::sqrt(static_cast<double>(st.solver.dim)) * st.solver.dx;
+  f.title = fmt::format(
+      "Wall elevation {:.3f} m ({}h) inside the +x wall, {} tank, fill {} m: SPH vs analytic at the same x",
+      st.solver.probe_inset_h * h, st.solver.probe_inset_h, t.label, fill);
   f.height_per_panel = 300;
   for (const auto& m : st.motions) {
     const CaseId k{t.name, m.name, fill, fill_percent(t.tank, fill)};
@@ -89,9 +91,9 @@ json fig_wall(Context& c, const Study& st, const TankSpec& t, double fill, const
     if (auto a = data_of(c, "analytic/" + k.id(), "cases/" + k.id() + "/analytic.csv", why))
       p.series.push_back({"analytic (Veletsos)", a->col("t_s"), a->col("eta_probe_pos_m")});
   }
-  return save(
-      c, f, name,
-      fmt::format("Free-surface elevation at the +x wall, {} tank, {} m fill (Figs. 7, 8)", t.label, fill));
+  return save(c, f, name,
+              fmt::format("Free-surface elevation {}h inside the +x wall, {} tank, {} m fill (Figs. 7, 8)",
+                          st.solver.probe_inset_h, t.label, fill));
 }
 
 json fig_series(Context& c, const Study& st, const TankSpec& t, const std::vector<double>& fills,

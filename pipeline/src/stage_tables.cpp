@@ -1,5 +1,6 @@
 // Stages table1, table2, table3: Markdown and CSV with the paper's values in adjacent columns; failed cases
 // appear as failed rows with their error (these tasks run after failures).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -63,6 +64,12 @@ std::string show(const Cell& x, int digits, double scale = 1.0) {
   return x.ok ? num(x.v * scale, digits) : "FAILED";
 }
 
+/// "0.638 m (2h)": where the study reads the wall elevation.
+std::string probe_where(const Study& s) {
+  const double h = s.solver.coefh * std::sqrt(static_cast<double>(s.solver.dim)) * s.solver.dx;
+  return fmt::format("{:.3f} m ({}h)", s.solver.probe_inset_h * h, s.solver.probe_inset_h);
+}
+
 std::string main_fill_pct(const Study& s) {
   for (const auto& t : s.tanks)
     for (double f : s.case_fills)
@@ -81,8 +88,11 @@ json table1(Context& c, const Study& st) {
   std::ostringstream md, csv;
   md << fmt::format(
       "# Table 1 - correlation coefficient SPH vs analytic (Veletsos) wall elevation, {} % fill\n\n", pct);
-  md << "Pearson r over the simulated window; the analytic model is evaluated at the SPH probe's x position "
-        "(+x wall).\n\n";
+  md << fmt::format(
+      "Pearson r over the simulated window of the wall elevation read {} inside the +x wall (the SPH probe "
+      "line: {} smoothing lengths, clear of the layer that dynamic boundary particles pin); the analytic "
+      "model is evaluated at the same x.\n\n",
+      probe_where(st), st.solver.probe_inset_h);
   md << "| motion |";
   for (const auto& t : st.tanks) md << fmt::format(" {0} (ours) | {0} (paper) |", t.label);
   md << "\n|---|";
@@ -150,12 +160,26 @@ json table2(Context& c, const Study& st, const std::vector<std::string>& fd_ids)
   return write_table(c, "table2", md.str(), csv.str());
 }
 
+/// Flags of one compare task ("amplitude" or "roof" cells), with the reasons.
+std::vector<std::string> flags_of(const Context& c, const std::string& id, const std::string& cell) {
+  std::vector<std::string> out;
+  if (!succeeded(c.dep_status(id))) return out;
+  for (const auto& f : c.upstream(id).value("flags", json::array()))
+    if (f.value("cell", "") == cell) out.push_back(f.value("why", ""));
+  return out;
+}
+
 json table3(Context& c, const Study& st) {
   std::ostringstream md, csv;
-  md << "# Table 3 - maximum wave amplitude at the wall and maximum roof force\n\n"
-        "Amplitude: max over both wall probes of the SPH free-surface elevation above the still level (m); "
-        "analytic: Veletsos at the same probe positions; roof force: max upward SPH force on the roof "
-        "(kN).\n\n";
+  md << fmt::format(
+      "# Table 3 - maximum wave amplitude at the wall and maximum roof force\n\n"
+      "Amplitude: max over both walls of the SPH free-surface elevation above the still level (m), "
+      "extrapolated to the wall from the lines {0} and {0} + h inside it as eta_w + c s^2 (s: distance from "
+      "the wall; d eta/dx = 0 at a wall); analytic: Veletsos at the wall. Roof force: max upward SPH force "
+      "on "
+      "the roof over every time step (kN). Cells marked (!) are not resolved at this dx (footnotes); their "
+      "numbers are kept beside the flag.\n\n",
+      probe_where(st));
   md << "| fill | motion |";
   for (const auto& t : st.tanks)
     md << fmt::format(
@@ -165,34 +189,54 @@ json table3(Context& c, const Study& st) {
   for (std::size_t i = 0; i < st.tanks.size(); ++i) md << "---|---|---|---|---|";
   md << "\n";
   csv << "tank,fill_m,fill_pct,motion,motion_source,amp_sph_m,amp_analytic_m,amp_paper_m,roof_sph_kN,roof_"
-         "paper_kN,"
-         "status,error\n";
-  std::vector<std::string> failures;
+         "paper_kN,status,error,amp_sph_probe_m,amp_analytic_probe_m,roof_impulse_max_Ns,roof_impulse_window_"
+         "s,amp_flag,roof_flag\n";
+  std::vector<std::string> failures, notes;
+  auto flagged = [&](const std::vector<std::string>& why, const std::string& cell) {
+    for (const auto& w : why)
+      if (std::find(notes.begin(), notes.end(), w) == notes.end()) notes.push_back(w);
+    return why.empty() ? cell : cell + " (!)";
+  };
   for (double f : st.case_fills)
     for (const auto& m : st.motions) {
       md << fmt::format("| {} m ({} %) | {} |", f, fill_percent(st.tanks.front().tank, f),
                         md_cell(motion_cell(c, m)));
       for (const auto& t : st.tanks) {
         const CaseId k{t.name, m.name, f, fill_percent(t.tank, f)};
-        const Cell amp = value_of(c, "compare/" + k.id(), "sph_eta_max_m");
-        const Cell an = value_of(c, "compare/" + k.id(), "analytic_eta_max_m");
-        const Cell roof = value_of(c, "compare/" + k.id(), "sph_roof_force_max_kN");
+        const std::string id = "compare/" + k.id();
+        const Cell amp = value_of(c, id, "sph_eta_wall_max_m"),
+                   an = value_of(c, id, "analytic_eta_wall_max_m");
+        const Cell amp1 = value_of(c, id, "sph_eta_max_m"), an1 = value_of(c, id, "analytic_eta_max_m");
+        const Cell roof = value_of(c, id, "sph_roof_force_max_kN"),
+                   imp = value_of(c, id, "sph_roof_impulse_max_Ns");
+        const Cell win = value_of(c, id, "roof_impulse_window_s");
+        const auto amp_flags = flags_of(c, id, "amplitude"), roof_flags = flags_of(c, id, "roof");
         const auto p = paper_table3(t.label, k.pct, m.name);
         const double pa = p.found ? p.amplitude_m : kNaN, pr = p.found ? p.roof_kN : kNaN;
-        md << " " << show(amp, 3) << " | " << show(an, 3) << " | " << num(pa, 2) << " | " << show(roof, 2)
-           << " | " << num(pr, 2) << " |";
-        csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", t.name, f, k.pct, m.name, source_of(c, m),
-                           amp.ok ? num(amp.v, 6) : "", an.ok ? num(an.v, 6) : "", p.found ? num(pa, 2) : "",
-                           roof.ok ? num(roof.v, 4) : "", p.found ? num(pr, 2) : "", amp.ok ? "ok" : "failed",
-                           csv_cell(amp.why));
+        md << " " << flagged(amp_flags, show(amp, 3)) << " | " << show(an, 3) << " | " << num(pa, 2) << " | "
+           << flagged(roof_flags, show(roof, 2)) << " | " << num(pr, 2) << " |";
+        auto cell = [](const Cell& x, int d) { return x.ok ? num(x.v, d) : std::string(); };
+        auto join = [](const std::vector<std::string>& v) {
+          std::string o;
+          for (const auto& w : v) o += (o.empty() ? "" : "; ") + w;
+          return o;
+        };
+        csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t.name, f, k.pct,
+                           m.name, source_of(c, m), cell(amp, 6), cell(an, 6), p.found ? num(pa, 2) : "",
+                           cell(roof, 4), p.found ? num(pr, 2) : "", amp.ok ? "ok" : "failed",
+                           csv_cell(amp.why), cell(amp1, 6), cell(an1, 6), cell(imp, 4), cell(win, 3),
+                           csv_cell(join(amp_flags)), csv_cell(join(roof_flags)));
         if (!amp.ok) failures.push_back(fmt::format("{}: {}", k.id(), amp.why));
       }
       md << "\n";
     }
+  for (const auto& n : notes) md << "\n- (!) " << md_cell(n);
+  if (!notes.empty()) md << "\n";
   for (const auto& fl : failures) md << "\n- FAILED " << md_cell(fl);
   md << "\n";
   auto out = write_table(c, "table3", md.str(), csv.str());
   out["failed_rows"] = failures.size();
+  out["flagged"] = notes;
   return out;
 }
 
@@ -216,7 +260,7 @@ void add_table_tasks(TaskGraph& g, const StageEnv& env) {
   g.add({.id = "table1",
          .kind = "table",
          .deps = deps(motion_ids, compare67),
-         .version = "1",
+         .version = "2",
          .runs_after_failure = true,
          .run = [st](Context& c) { return table1(c, st); }});
   std::vector<std::string> t2deps = fd_ids;
@@ -230,7 +274,7 @@ void add_table_tasks(TaskGraph& g, const StageEnv& env) {
   g.add({.id = "table3",
          .kind = "table",
          .deps = deps(motion_ids, compare_all),
-         .version = "1",
+         .version = "2",
          .runs_after_failure = true,
          .run = [st](Context& c) { return table3(c, st); }});
 }

@@ -40,8 +40,14 @@ void add_table_tasks(TaskGraph& g, const StageEnv& env);
 void add_plot_tasks(TaskGraph& g, const StageEnv& env);
 void add_report_task(TaskGraph& g, const StageEnv& env);
 
-/// Per case: particle counts and a time-step estimate (for the ETA printed before a run).
+/// Per case: particle counts, a time-step estimate (for the ETA printed before a run) and the resolution
+/// limit of the case ("" if none).
 json sph_plan(const Study& st);
+
+/// Why a case's roof interaction is not resolved ("not resolved at dx = 0.2 m: 2h = 0.64 m > freeboard
+/// 0.15 m"), or "" when the freeboard is at least 2h: closer, the roof particles' kernels reach the still
+/// water surface and push on it from t = 0.
+std::string resolution_limit(double freeboard, double h, double dx);
 
 /// A numeric CSV with '#' comment lines and one header row; columns by name.
 struct Csv {

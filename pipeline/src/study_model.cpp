@@ -61,8 +61,15 @@ void Study::validate() const {
     if (!safe_name(t.name))
       throw InputError(fmt::format("tank name '{}': use letters, digits and _ only", t.name));
     if (!names.insert(t.name).second) throw InputError(fmt::format("tank name '{}' given twice", t.name));
-    for (double f : case_fills) t.tank.validate_fill(f);
-    for (double f : period_fills) t.tank.validate_fill(f);
+    auto check_fills = [&](const std::vector<double>& fills, const char* key) {
+      for (double f : fills) try {
+          t.tank.validate_fill(f);
+        } catch (const InputError& e) {
+          throw InputError(fmt::format("{}: case {}-{}: {}", key, t.name, fill_percent(t.tank, f), e.what()));
+        }
+    };
+    check_fills(case_fills, "fills.cases");
+    check_fills(period_fills, "fills.periods");
     if (solver.dim == 2 && !t.tank.is_box())
       throw InputError(
           fmt::format("solver.dim = 2 is the x-z slice of a box; tank '{}' is a cylinder", t.name));
@@ -91,6 +98,8 @@ void Study::validate() const {
   if (!(analytic.damping >= 0.0 && analytic.damping < 1.0)) throw InputError("analytic.damping: in [0, 1)");
   if (solver.dim != 2 && solver.dim != 3) throw InputError("solver.dim: 2 or 3");
   if (!(solver.dx > 0.0)) throw InputError("solver.dx: must be positive (m)");
+  if (!(solver.probe_inset_h >= 1.0 && solver.probe_inset_h <= 10.0))
+    throw InputError("solver.probe_inset_h: must be in [1, 10] smoothing lengths (default 2)");
   if (!(solver.window >= 0.0)) throw InputError("solver.window: must be >= 0 s (0 = the whole record)");
   if (solver.window_start != "auto") {
     char* end = nullptr;

@@ -160,4 +160,9 @@ std::string resolution_notes(const Study& s) {
   return n;
 }
 
+std::string resolution_limit(double freeboard, double h, double dx) {
+  if (freeboard >= 2 * h) return "";
+  return fmt::format("not resolved at dx = {} m: 2h = {:.3f} m > freeboard {:.3f} m", dx, 2 * h, freeboard);
+}
+
 }  // namespace slosh::pipeline::detail

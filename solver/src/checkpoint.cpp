@@ -10,7 +10,7 @@
 namespace slosh::solver::detail {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '1'};
+constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '2'};
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -50,6 +50,7 @@ void save_checkpoint(const std::filesystem::path& path, const Sim<D>& s, const B
         put(o, static_cast<std::uint64_t>(fingerprint.size()));
         o.write(fingerprint.data(), static_cast<std::streamsize>(fingerprint.size()));
         put(o, s.t), put(o, s.dt), put(o, s.step), put(o, s.thermal), put(o, s.bad_since);
+        put(o, s.roof_window), put(o, s.shear_window);
         put(o, bk);
         put(o, static_cast<std::uint64_t>(s.f.n)), put(o, static_cast<std::uint64_t>(s.bd.n));
         for (int d = 0; d < D; ++d) put_array(o, s.f.x[d], s.f.n), put_array(o, s.f.v[d], s.f.n);
@@ -70,7 +71,7 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
   char magic[8];
   r.in.read(magic, 8);
   if (!r.in || std::memcmp(magic, kMagic, 8) != 0)
-    throw InputError(where(path.string(), 0, "not a slosh checkpoint"));
+    throw InputError(where(path.string(), 0, "not a slosh checkpoint of this version"));
   if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(D))
     throw InputError(where(path.string(), 0, "checkpoint has a different dimension"));
   std::string fp(r.get<std::uint64_t>(), '\0');
@@ -82,6 +83,7 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
               "--threads, --vtk-dt, --pressure-times or --checkpoint-minutes when resuming)"));
   s.t = r.get<double>(), s.dt = r.get<double>(), s.step = r.get<std::uint64_t>();
   s.thermal = r.get<double>(), s.bad_since = r.get<double>();
+  s.roof_window = r.get<ForceWindow>(), s.shear_window = r.get<ForceWindow>();
   bk = r.get<Bookkeeping>();
   const auto nf = r.get<std::uint64_t>(), nb = r.get<std::uint64_t>();
   if (nf != s.f.n || nb != s.bd.n)

@@ -88,6 +88,10 @@ double SimulationConfig::smoothing_length() const { return coefh * std::sqrt(sta
 
 double SimulationConfig::sound_speed() const { return coefsound * std::sqrt(gravity * fill); }
 
+double SimulationConfig::probe_distance() const {
+  return probe_inset > 0.0 ? probe_inset : 2.0 * smoothing_length();
+}
+
 namespace {
 void require(bool ok, const char* field, const std::string& what) {
   if (!ok) throw InputError(fmt::format("{}: {}", field, what));
@@ -115,8 +119,11 @@ void SimulationConfig::validate() const {
   for (double t : pressure_times)
     require(std::isfinite(t) && t >= 0.0 && t <= duration, "pressure_times",
             fmt::format("{} s is outside [0, duration = {} s]", t, duration));
-  require(std::isfinite(probe_inset) && probe_inset >= 0.0 && probe_inset < tank.half_extent_x(),
-          "probe_inset", "must be >= 0 m (0 = one smoothing length) and inside the tank");
+  require(std::isfinite(probe_inset) && probe_inset >= 0.0, "probe_inset", "must be >= 0 m (0 = 2h)");
+  require(probe_distance() + smoothing_length() < tank.half_extent_x(), "probe_inset",
+          fmt::format("the elevation lines at {} m and {} m inside the wall must lie inside the tank "
+                      "(half length {} m)",
+                      probe_distance(), probe_distance() + smoothing_length(), tank.half_extent_x()));
   parse_kernel(kernel);
   require(finite_pos(coefh) && coefh >= 0.5 && coefh <= 3.0, "coefh", "must be in [0.5, 3]");
   require(finite_pos(coefsound), "coefsound", "must be positive");
@@ -154,6 +161,72 @@ void SimulationConfig::validate() const {
   require(max_memory_fraction > 0.0 && max_memory_fraction <= 1.0, "max_memory_fraction",
           "must be in (0, 1]");
   require(!out_dir.empty(), "out_dir", "must not be empty");
+}
+
+nlohmann::json SimulationConfig::to_json() const {
+  nlohmann::json j;
+  j["tank"] = tank.spec();
+  j["fill_m"] = fill;
+  j["dim"] = dim;
+  j["motion"] = excitation.label;
+  double sum = 0.0;
+  for (double v : excitation.record.values) sum += v;
+  j["motion_detail"] = {{"kind", excitation.kind == Excitation::Kind::None       ? "none"
+                                 : excitation.kind == Excitation::Kind::Harmonic ? "harmonic"
+                                                                                 : "record"},
+                        {"a0_m_s2", excitation.a0},
+                        {"frequency_hz", excitation.frequency},
+                        {"samples", excitation.record.size()},
+                        {"dt_s", excitation.record.dt},
+                        {"t0_s", excitation.record.t0},
+                        {"sum_m_s2", fmt::format("{:.17g}", sum)}};
+  j["initial_tilt_m"] = initial_tilt;
+  j["dx_m"] = dx;
+  j["duration_s"] = duration;
+  j["start_s"] = start;
+  j["output_dt_s"] = output_dt;
+  j["vtk_dt_s"] = vtk_dt;
+  j["pressure_times_s"] = pressure_times;
+  j["pressure_series_dt_s"] = pressure_series_dt;
+  j["probe_inset_m"] = probe_inset;
+  j["kernel"] = kernel;
+  j["coefh"] = coefh;
+  j["h_m"] = smoothing_length();
+  j["coefsound"] = coefsound;
+  j["c0_m_s"] = sound_speed();
+  j["rho0_kg_m3"] = rho0;
+  j["gamma"] = gamma;
+  j["gravity_m_s2"] = gravity;
+  j["viscosity"] = viscosity;
+  j["alpha"] = alpha;
+  j["nu_m2_s"] = nu;
+  j["viscosity_wall_factor"] = viscosity_wall_factor;
+  j["viscosity_sound_speed"] = viscosity_sound_speed;
+  j["delta"] = delta;
+  j["shepard_every"] = shepard_every;
+  j["xsph"] = xsph;
+  j["tensile"] = tensile;
+  j["integrator"] = integrator;
+  j["precision"] = precision;
+  j["cfl"] = cfl;
+  j["first_dt_s"] = first_dt;
+  j["boundary_layers"] = boundary_layers;
+  j["cylinder_liquid"] = cylinder_liquid;
+  j["threads"] = threads;
+  j["out_dir"] = out_dir.string();
+  j["resume"] = resume;
+  j["checkpoint_minutes"] = checkpoint_minutes;
+  j["quiet"] = quiet;
+  j["track_displacement"] = track_displacement;
+  j["max_memory_fraction"] = max_memory_fraction;
+  return j;
+}
+
+nlohmann::json SimulationConfig::result_json() const {
+  nlohmann::json j = to_json();
+  for (const char* k : {"threads", "out_dir", "resume", "checkpoint_minutes", "quiet", "max_memory_fraction"})
+    j.erase(k);
+  return j;
 }
 
 }  // namespace slosh::solver

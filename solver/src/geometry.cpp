@@ -1,6 +1,7 @@
 // Tank model and particle counts (solver.md section 2).
 #include "geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slosh::solver::detail {
@@ -9,10 +10,18 @@ TankModel tank_model(const SimulationConfig& c) {
   TankModel m;
   m.dx = c.dx;
   m.box = c.tank.is_box();
-  m.nz_tank = static_cast<int>(std::lround(c.tank.height / c.dx));
-  m.nz_fluid = static_cast<int>(std::lround(c.fill / c.dx));
-  m.height = m.nz_tank * c.dx;
-  m.depth = m.nz_fluid * c.dx;
+  const double H = c.tank.height, D = c.fill;
+  m.nz_fluid = std::max(1, static_cast<int>(std::lround(D / c.dx)));
+  const int nz_air = std::max(1, static_cast<int>(std::lround((H - D) / c.dx)));
+  m.nz_tank = m.nz_fluid + nz_air;
+  m.dz = D / m.nz_fluid;
+  m.dz_air = (H - D) / nz_air;
+  // Whole multiples of dx keep the one lattice (k + 1/2) dx, bitwise as before the exact depth.
+  m.uniform = std::abs(m.dz - c.dx) <= 1e-9 * c.dx && std::abs(m.dz_air - c.dx) <= 1e-9 * c.dx;
+  if (m.uniform) m.dz = m.dz_air = c.dx;
+  m.depth = m.uniform ? m.nz_fluid * c.dx : D;
+  m.height = m.uniform ? m.nz_tank * c.dx : H;
+  m.pressure_points = static_cast<int>(std::lround(H / c.dx));
   const double h = c.smoothing_length();
   if (m.box) {
     m.nx = static_cast<int>(std::lround(c.tank.length / c.dx));
@@ -23,7 +32,16 @@ TankModel tank_model(const SimulationConfig& c) {
     m.radius = c.tank.radius;
     m.half_x = m.half_y = m.radius;
   }
-  m.probe_x = m.half_x - (c.probe_inset > 0.0 ? c.probe_inset : h);
+  m.cell_area = std::pow(c.dx, c.dim - 1);
+  if (!m.box && c.cylinder_liquid == "rings") {
+    const int n = ring_count(m.radius, c.dx);
+    long per_layer = 0;
+    for (int q = 0; q < n; ++q) per_layer += ring_particles((q + 0.5) * m.radius / n, c.dx);
+    m.cell_area = kPi * m.radius * m.radius / static_cast<double>(per_layer);
+  }
+  m.probe_x = m.half_x - c.probe_distance();
+  m.probe_x_outer = m.probe_x - h;
+  m.pressure_x = m.half_x - h;
   return m;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
-// Particle placement (solver.md section 2): one lattice of spacing dx for the liquid, boundary particles
-// outside the inner surface in n_layers layers; cylinder walls on smooth rings, and by default the cylinder's
-// liquid on rings too (a Cartesian disc cannot conform to them). The inner surface lies half way between the
-// outermost liquid layer and the innermost boundary layer.
+// Particle placement (solver.md section 2): a lattice of horizontal spacing dx for the liquid (its vertical
+// spacing set so that the still-water depth is exact, TankModel), boundary particles outside the inner
+// surface in n_layers layers; cylinder walls on smooth rings, and by default the cylinder's liquid on rings
+// too (a Cartesian disc cannot conform to them). Each particle sits at the centre of the cell it stands for,
+// so the inner surface lies half way between the outermost liquid layer and the innermost boundary layer.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,19 +16,59 @@ namespace slosh::solver::detail {
 /// Boundary particle kinds (for the force probes).
 enum BoundaryType : std::uint8_t { kBottom = 0, kWall = 1, kRoof = 2 };
 
-/// The tank as the particles represent it (box sides rounded to whole multiples of dx).
+/// The tank as the particles represent it. Horizontally the box sides are rounded to whole multiples of dx;
+/// vertically the still-water depth D and the roof height H are exact (solver.md section 2: at the 95 % fill
+/// the freeboard is the quantity under study): the liquid and the bottom layers are cells of
+/// dz = D / round(D/dx), the interior above the liquid cells of dz_air = (H - D) / round((H - D)/dx), the
+/// roof layers cells of dx. Where D and H are whole multiples of dx this is the one lattice of spacing dx.
 struct TankModel {
   bool box = true;
   double half_x = 1.5, half_y = 1.5;  ///< box: inner half sizes, m (cylinder: radius)
   double radius = 0.0;
-  double height = 3.0;                            ///< inner roof height, m (multiple of dx)
-  double depth = 2.0;                             ///< still-water depth, m (multiple of dx)
-  int nx = 0, ny = 0, nz_fluid = 0, nz_tank = 0;  ///< lattice counts inside
+  double height = 3.0;  ///< inner roof height, m
+  double depth = 2.0;   ///< still-water depth, m
+  int nx = 0, ny = 0;   ///< lattice columns inside (box)
+  int nz_fluid = 0;     ///< liquid layers (cells of dz)
+  int nz_tank = 0;      ///< interior layers below the roof: nz_fluid + the air layers (cells of dz_air)
   double dx = 0.05;
-  double probe_x = 1.4;  ///< |x| of the wall probe lines (one h inside the inner surface)
+  double dz = 0.05, dz_air = 0.05;  ///< vertical spacings of the liquid and of the interior above it, m
+  bool uniform = true;              ///< dz == dz_air == dx
+  /// Plan area of a liquid particle's cell, m^2 (m in 2D): dx^(d-1) on the lattice; pi R^2 / (particles per
+  /// layer) for the cylinder's rings, whose integer counts make the cells differ from dx^2 by up to 3 % at
+  /// coarse dx (the paper's Cartesian disc keeps dx^2, with its volume deficit against the wall).
+  double cell_area = 0.0025;
+  double probe_x = 1.4;        ///< |x| of the wall elevation lines (probe_inset inside; default 2h)
+  double probe_x_outer = 1.3;  ///< |x| of the second elevation line, h further in (wall extrapolation)
+  double pressure_x = 1.45;    ///< |x| of the wall pressure lines (one h inside, solver.md section 3)
+  int pressure_points = 60;    ///< wall pressure samples every dx from dx/2 up to the roof
+
+  /// Height of the centre of layer k (k < 0: bottom layers, k >= nz_tank: roof layers), m.
+  double layer_z(int k) const {
+    if (uniform) return (k + 0.5) * dx;
+    if (k < nz_fluid) return (k + 0.5) * dz;
+    if (k < nz_tank) return depth + (k - nz_fluid + 0.5) * dz_air;
+    return height + (k - nz_tank + 0.5) * dx;
+  }
+  /// Volume a liquid particle stands for, cell_area dz, m^3 (m^2 in 2D): N of them hold the inner volume
+  /// below the still surface.
+  double particle_volume() const { return cell_area * dz; }
+  /// The elevation at the wall from the two lines, m: at a vertical wall the liquid cannot cross it, so
+  /// d(eta)/dx = 0 there (linear theory: the wall's no-flux condition holds at every depth) and eta is even
+  /// in the distance s from the wall, eta = eta_w + c s^2 + O(s^4); fitted through the two lines.
+  double wall_extrapolation(double eta_inner, double eta_outer) const {
+    const double s1 = half_x - probe_x, s2 = half_x - probe_x_outer;
+    return (eta_inner * s2 * s2 - eta_outer * s1 * s1) / (s2 * s2 - s1 * s1);
+  }
 };
 
 TankModel tank_model(const SimulationConfig& c);
+
+/// Liquid rings of the cylinder: n = round(R/dx) rings at radii (q + 1/2) R/n, each of round(2 pi r / dx)
+/// particles (at least one).
+inline int ring_count(double R, double dx) { return static_cast<int>(std::lround(R / dx)); }
+inline int ring_particles(double r, double dx) {
+  return std::max(1, static_cast<int>(std::lround(2.0 * kPi * r / dx)));
+}
 
 /// First zero of J1' (lambda_1 = 1.8411837813...), by bisection on J1'(x) = J0(x) - J1(x)/x.
 double bessel_j1_prime_zero();
@@ -43,7 +84,7 @@ template <int D, class Fluid, class Boundary>
 void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& fluid, Boundary&& boundary) {
   const double dx = m.dx;
   const int nl = c.boundary_layers;
-  auto zc = [&](int k) { return (k + 0.5) * dx; };
+  auto zc = [&](int k) { return m.layer_z(k); };
   // A lattice point belongs to the liquid when its centre lies below the (tilted) surface; without a tilt
   // this is k < nz_fluid exactly (the centre is half a spacing from the surface).
   auto wet = [&](double x, double y, int k) {
@@ -83,10 +124,10 @@ void place_particles(const SimulationConfig& c, const TankModel& m, Fluid&& flui
     const int n = static_cast<int>(std::ceil((R + nl * dx) / dx)) + 1;
     const double r_liquid = R - 0.5 * dx, r_disc = R + nl * dx;
     const bool rings = c.cylinder_liquid == "rings";
-    const int n_rings = static_cast<int>(std::lround(R / dx));
+    const int n_rings = ring_count(R, dx);
     // Rings of one layer at radii rr, about dx apart; alternate rings rotated by half a spacing.
     auto ring = [&](double rr, int parity, auto&& emit) {
-      const int count = std::max(1, static_cast<int>(std::lround(2.0 * kPi * rr / dx)));
+      const int count = ring_particles(rr, dx);
       for (int q = 0; q < count; ++q) {
         const double th = 2.0 * kPi * (q + 0.5 * parity) / count;
         emit(rr * std::cos(th), rr * std::sin(th));

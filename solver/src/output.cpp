@@ -20,31 +20,43 @@ std::string probes_header(const SimulationConfig& c, const TankModel& m) {
   o << "# tank " << c.tank.spec() << ", fill " << c.fill << " m, dim " << c.dim << ", dx " << c.dx
     << " m, motion " << c.excitation.label << ", start " << c.start << " s\n";
   o << fmt::format(
-      "# particle tank: inner half length x {} m, half width y {} m, roof {} m, still depth {} m\n", m.half_x,
-      m.half_y, m.height, m.depth);
+      "# particle tank: inner half length x {} m, half width y {} m, roof {} m, still depth {} m, "
+      "freeboard {} m\n",
+      m.half_x, m.half_y, m.height, m.depth, m.height - m.depth);
   o << fmt::format(
       "# probe lines: x = +{0} m and x = -{0} m, y = 0 ({2} m inside the walls normal to x, h = {1} m; "
-      "cylinder: theta = 0 and pi)\n",
-      m.probe_x, c.smoothing_length(), m.half_x - m.probe_x);
+      "cylinder: theta = 0 and pi); outer lines x = +/-{3} m ({4} m inside)\n",
+      m.probe_x, c.smoothing_length(), m.half_x - m.probe_x, m.probe_x_outer, m.half_x - m.probe_x_outer);
   o << "# velocities and kinetic energy are relative to the tank (solved in the tank frame)\n";
   o << "# t_s: time s; ag_m_s2: ground acceleration m/s^2 along +x; eta_pos_m/eta_neg_m: free-surface "
-       "elevation "
-       "above the still level at the +x/-x wall, m\n";
+       "elevation above the still level on the +x/-x probe line, m\n";
   o << "# ke_J_per_kg: kinetic energy per unit liquid mass J/kg; roof_force_N: vertical force of the liquid "
-       "on "
-       "the roof, positive upward, "
+       "on the roof at t, positive upward, "
     << per_width(c, "N") << "\n";
-  o << "# base_shear_N: x force of the liquid on the tank, " << per_width(c, "N")
+  o << "# base_shear_N: x force of the liquid on the tank at t, " << per_width(c, "N")
     << "; base_moment_Nm: moment about the y axis at the base centre (z Fx - x Fz, base pressure included), "
     << per_width(c, "N m") << "\n";
   o << "# mass_kg: liquid mass inside the tank, " << per_width(c, "kg") << "; dt_s: time step s\n";
-  o << "t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,base_moment_Nm,mass_kg,dt_s\n";
+  o << "# eta_*_outer_m: elevation on the outer lines; eta_wall_*_m: extrapolated to the wall through both "
+       "lines as eta_w + c s^2 (s: distance from the wall; d eta/dx = 0 at a wall), m\n";
+  o << "# roof_force_peak_N, base_shear_peak_N: max upward roof force and max |base shear| over every time "
+       "step of the interval ending at t (and the sample at t); roof_impulse_Ns, base_shear_impulse_Ns: "
+       "sum of F dt over those steps, "
+    << per_width(c, "N s") << "\n";
+  o << "t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,base_moment_Nm,mass_kg,dt_s,"
+       "eta_pos_outer_m,eta_neg_outer_m,eta_wall_pos_m,eta_wall_neg_m,roof_force_peak_N,roof_impulse_Ns,"
+       "base_shear_peak_N,base_shear_impulse_Ns\n";
   return o.str();
 }
 
 std::string probe_line(const ProbeRow& r) {
-  return fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6e}\n", r.t, r.ag,
-                     r.eta_pos, r.eta_neg, r.ke, r.roof, r.shear, r.moment, r.mass, r.dt);
+  return fmt::format(
+      "{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.6e},{:.9e},{:.9e},{:.9e},{:.9e},{:."
+      "9e},"
+      "{:.9e},{:.9e},{:.9e}\n",
+      r.t, r.ag, r.eta_pos, r.eta_neg, r.ke, r.roof, r.shear, r.moment, r.mass, r.dt, r.eta_pos_outer,
+      r.eta_neg_outer, r.eta_wall_pos, r.eta_wall_neg, r.roof_peak, r.roof_impulse, r.shear_peak,
+      r.shear_impulse);
 }
 
 std::string health_header(const SimulationConfig& c) {
@@ -66,13 +78,13 @@ std::string health_line(double t, const HealthRow& h) {
 std::string series_header(const SimulationConfig& c, const TankModel& m) {
   std::ostringstream o;
   o << fmt::format(
-      "# wall pressure Pa on the lines x = +/-{} m, y = 0, Shepard-interpolated; column pos_zZ is "
-      "x > 0 at height Z m\n",
-      m.probe_x);
+      "# wall pressure Pa on the lines x = +/-{} m, y = 0 (one h inside the walls), Shepard-interpolated; "
+      "column pos_zZ is x > 0 at height Z m\n",
+      m.pressure_x);
   (void)c;
   o << "t_s";
-  for (int k = 0; k < m.nz_tank; ++k) o << fmt::format(",pos_z{:.4f}", (k + 0.5) * m.dx);
-  for (int k = 0; k < m.nz_tank; ++k) o << fmt::format(",neg_z{:.4f}", (k + 0.5) * m.dx);
+  for (int k = 0; k < m.pressure_points; ++k) o << fmt::format(",pos_z{:.4f}", (k + 0.5) * m.dx);
+  for (int k = 0; k < m.pressure_points; ++k) o << fmt::format(",neg_z{:.4f}", (k + 0.5) * m.dx);
   o << "\n";
   return o.str();
 }
@@ -90,7 +102,7 @@ void write_profile(const std::filesystem::path& path, double t, const Simulation
     o << fmt::format(
         "# wall pressure at t = {:.3f} s, tank {}, fill {} m; lines x = +/-{} m, y = 0 (one h "
         "inside the walls); Shepard-interpolated from the liquid\n",
-        t, c.tank.spec(), c.fill, m.probe_x);
+        t, c.tank.spec(), c.fill, m.pressure_x);
     o << "# z_m height m; p_pos_Pa/p_neg_Pa total pressure Pa at the +x/-x wall; frac_*: liquid fraction "
          "sum (m/rho) W (below ~0.5: above the surface)\n";
     o << "z_m,p_pos_Pa,p_neg_Pa,frac_pos,frac_neg\n";
@@ -188,62 +200,9 @@ void write_pvd(const std::filesystem::path& path, const std::vector<std::pair<do
   });
 }
 
-nlohmann::json config_json(const SimulationConfig& c) {
-  nlohmann::json j;
-  j["tank"] = c.tank.spec();
-  j["fill_m"] = c.fill;
-  j["dim"] = c.dim;
-  j["motion"] = c.excitation.label;
-  j["initial_tilt_m"] = c.initial_tilt;
-  j["dx_m"] = c.dx;
-  j["duration_s"] = c.duration;
-  j["start_s"] = c.start;
-  j["probe_inset_m"] = c.probe_inset;
-  j["output_dt_s"] = c.output_dt;
-  j["vtk_dt_s"] = c.vtk_dt;
-  j["pressure_times_s"] = c.pressure_times;
-  j["pressure_series_dt_s"] = c.pressure_series_dt;
-  j["kernel"] = c.kernel;
-  j["coefh"] = c.coefh;
-  j["h_m"] = c.smoothing_length();
-  j["coefsound"] = c.coefsound;
-  j["c0_m_s"] = c.sound_speed();
-  j["rho0_kg_m3"] = c.rho0;
-  j["gamma"] = c.gamma;
-  j["gravity_m_s2"] = c.gravity;
-  j["viscosity"] = c.viscosity;
-  j["alpha"] = c.alpha;
-  j["nu_m2_s"] = c.nu;
-  j["viscosity_wall_factor"] = c.viscosity_wall_factor;
-  j["viscosity_sound_speed"] = c.viscosity_sound_speed;
-  j["delta"] = c.delta;
-  j["shepard_every"] = c.shepard_every;
-  j["xsph"] = c.xsph;
-  j["tensile"] = c.tensile;
-  j["integrator"] = c.integrator;
-  j["precision"] = c.precision;
-  j["cfl"] = c.cfl;
-  j["first_dt_s"] = c.first_dt;
-  j["boundary_layers"] = c.boundary_layers;
-  j["cylinder_liquid"] = c.cylinder_liquid;
-  j["threads"] = c.threads;
-  j["out_dir"] = c.out_dir.string();
-  j["resume"] = c.resume;
-  j["checkpoint_minutes"] = c.checkpoint_minutes;
-  j["track_displacement"] = c.track_displacement;
-  return j;
-}
-
 std::string physics_fingerprint(const SimulationConfig& c) {
-  nlohmann::json j = config_json(c);
-  for (const char* k :
-       {"duration_s", "threads", "out_dir", "resume", "checkpoint_minutes", "vtk_dt_s", "pressure_times_s"})
-    j.erase(k);
-  // The excitation's samples matter, not only its label.
-  double sum = 0.0;
-  for (double v : c.excitation.record.values) sum += v;
-  j["motion_samples"] = fmt::format("{}:{:.17g}:{:.17g}:{:.17g}", c.excitation.record.size(),
-                                    c.excitation.record.dt, sum, c.excitation.a0 + c.excitation.frequency);
+  nlohmann::json j = c.result_json();
+  for (const char* k : {"duration_s", "vtk_dt_s", "pressure_times_s"}) j.erase(k);
   return j.dump();
 }
 

@@ -12,6 +12,8 @@
 
 namespace slosh::solver::detail {
 
+/// Columns of probes.csv (probes_header).
+inline constexpr std::size_t kProbeColumns = 18;
 std::string probes_header(const SimulationConfig& c, const TankModel& m);
 std::string probe_line(const ProbeRow& r);
 std::string health_header(const SimulationConfig& c);
@@ -34,9 +36,8 @@ void write_vtp(const std::filesystem::path& path, const Snapshot& s);
 /// The ParaView collection listing the snapshots written so far.
 void write_pvd(const std::filesystem::path& path, const std::vector<std::pair<double, std::string>>& files);
 
-/// Every configuration field (run.json "config").
-nlohmann::json config_json(const SimulationConfig& c);
-/// A stable description of the physics of a run; a checkpoint only resumes a run with the same one.
+/// A stable description of the physics of a run (SimulationConfig::result_json() without the fields a resume
+/// may change); a checkpoint only resumes a run with the same one.
 std::string physics_fingerprint(const SimulationConfig& c);
 
 }  // namespace slosh::solver::detail

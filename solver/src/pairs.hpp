@@ -20,7 +20,9 @@ namespace slosh::solver::detail {
 
 /// Constants of one run derived from the configuration (solver.md section 1).
 struct Params {
-  double dx = 0.0, h = 0.0, mass = 0.0, rho0 = 1000.0, B = 0.0, gamma = 7.0, c0 = 0.0, g = 9.81;
+  double dx = 0.0, h = 0.0, rho0 = 1000.0, B = 0.0, gamma = 7.0, c0 = 0.0, g = 9.81;
+  double mass = 0.0;       ///< liquid particle mass, kg (kg/m in 2D)
+  double mass_b = 0.0;     ///< boundary particle mass (equal to mass but for the cylinder's liquid rings)
   double rc2 = 0.0;        ///< (2h)^2
   double eta2 = 0.0;       ///< 0.01 h^2
   double alpha = 0.0;      ///< artificial viscosity (0 with laminar viscosity)
@@ -36,10 +38,19 @@ struct Params {
   bool avx512 = false;  ///< the CPU has AVX-512F (the float neighbour search then uses it)
   int shepard_every = 30;
   KernelKind kernel = KernelKind::CubicSpline;
-  /// The constants of liquid-wall pairs: the viscosity scaled by wall_visc (rate loop and wall-force probe).
+  /// The constants of a liquid-wall pair seen from the liquid particle: the viscosity scaled by wall_visc,
+  /// the neighbour's mass the boundary's.
   Params wall_pairs() const {
     Params w = *this;
     w.alpha *= wall_visc, w.nu4 *= wall_visc;
+    w.mass = mass_b;
+    return w;
+  }
+  /// The same pair seen from the boundary particle (its density rate; the force on it is mass_b times its
+  /// pair terms): the neighbour's mass the liquid's.
+  Params wall_pairs_from_wall() const {
+    Params w = wall_pairs();
+    w.mass = mass;
     return w;
   }
 };
@@ -401,40 +412,6 @@ struct InterpOp {
     const double vw = in ? ker.template w_in<K>(std::sqrt(r2)) * p.mass / rb : 0.0;
     s.vol[j] += vw;
     s.pv[j] += vw * src.pr[b] * rb * rb;
-  }
-};
-
-/// Force of the liquid particles b on boundary particle a (the momentum equation's pair force with the
-/// opposite sign, so the probe is momentum-consistent): f = sum m_a m_b (pp + Pi + T) grad_b W ...
-template <int D, KernelKind K>
-struct ForceOp {
-  Params p;
-  Kernel<D> ker;
-  Source<D> src;
-  double rhoa = 0.0, pra = 0.0, csa = 0.0, ra = 0.0;
-  struct Acc {
-    double force[D][kLanes] = {};
-  };
-  template <bool Moving>
-  [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D> dr,
-                                          double r2) const {
-    // e = r_b - r_a (liquid minus boundary); the liquid's velocity relative to the wall is v_b.
-    const double r = std::sqrt(r2);
-    const double F = ker.template f_in<K>(r);
-    const double W = ker.template w_in<K>(r);
-    double vr = 0.0;
-    for_dims<D>([&](auto d) { vr -= src.v[d][b] * dr[d]; });
-    const double rb = src.rho[b], prb = src.pr[b];
-    const double muab = p.h * vr / (r2 + p.eta2);
-    const double cb = double(src.cs[b * src.cs_stride]);
-    const double pi = vr < 0.0 ? -p.alpha * 0.5 * (csa + cb) * muab / (0.5 * (rhoa + rb)) : 0.0;
-    const double fw = W * p.inv_wdp, f2 = fw * fw;
-    const double tens = p.tensile * f2 * f2 * (ra + tensile_r(prb));
-    const double m2F = in ? p.mass * p.mass * F : 0.0;
-    const double coef = m2F * (pra + prb + pi + tens);
-    const double lam = p.nu4 * m2F * r2 / ((rhoa + rb) * (r2 + p.eta2));
-    // Liquid acceleration term: -coef e + lam v_b; the wall gets minus the liquid's force.
-    for_dims<D>([&](auto d) { s.force[d][j] += -coef * dr[d] - lam * src.v[d][b]; });
   }
 };
 

@@ -42,7 +42,8 @@ struct ForceBlock {
   double fx = 0, fz_roof = 0, fz_bottom = 0, moment = 0;
 };
 
-/// Forces of the liquid on the boundary particles, per block (momentum-consistent with the liquid's rates).
+/// Forces of the liquid on the boundary particles, per block: m_a times the rate loop's pair terms with the
+/// liquid-wall constants (RateOp, here in double), so the probe is the reaction to the momentum equation.
 template <int D, KernelKind K>
 ForceBlock boundary_forces(const Sim<D>& s) {
   const auto& g = s.g;
@@ -50,7 +51,7 @@ ForceBlock boundary_forces(const Sim<D>& s) {
   const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
   std::vector<ForceBlock> blocks(nblk);
   const Source<D> fs = source(s.f);
-  const Params pw = s.p.wall_pairs();  // the liquid-wall pairs' viscosity, as in the rate loop
+  const PairConsts<double> pw(s.p.wall_pairs_from_wall());  // as the rate loop's boundary particles
   parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     ForceBlock fb;
     std::array<std::size_t, 2 * Grid<D>::kRows> rows{};
@@ -59,16 +60,16 @@ ForceBlock boundary_forces(const Sim<D>& s) {
       if (b0 == b1) continue;
       g.rows(g.unlinear(c), rows);
       for (std::size_t a = b0; a < b1; ++a) {
-        ForceOp<D, K> op{pw, s.ker, fs};
+        RateOp<D, K, double, true> op{pw, s.ker, fs};
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a];
         op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.rec[a * kRecB + kRecCs],
         op.ra = tensile_r(bd.pr[a]);
-        typename ForceOp<D, K>::Acc acc{};
+        typename RateOp<D, K, double, true>::Acc acc{};
         for (int r = 0; r < Grid<D>::kRows; ++r)
           for_range<D, true>(fs.x, g.fstart[rows[2 * r]], g.fstart[rows[2 * r + 1] + 1], xa, s.p.rc2, op,
                              acc);
-        const double fx = lane_sum(acc.force[0]), fz = lane_sum(acc.force[D - 1]);
+        const double fx = s.p.mass_b * lane_sum(acc.acc[0]), fz = s.p.mass_b * lane_sum(acc.acc[D - 1]);
         fb.fx += fx;
         if (bd.type[a] == kRoof) fb.fz_roof += fz;
         if (bd.type[a] == kBottom) fb.fz_bottom += fz;
@@ -126,13 +127,23 @@ ProbeRow measure(Sim<D>& s, double ag, HealthRow& health) {
   row.t = s.t;
   row.ag = ag;
   row.dt = s.dt;
-  row.eta_pos = free_surface<D>(s, s.model.probe_x) - s.model.depth;
-  row.eta_neg = free_surface<D>(s, -s.model.probe_x) - s.model.depth;
+  const auto& m = s.model;
+  row.eta_pos = free_surface<D>(s, m.probe_x) - m.depth;
+  row.eta_neg = free_surface<D>(s, -m.probe_x) - m.depth;
+  row.eta_pos_outer = free_surface<D>(s, m.probe_x_outer) - m.depth;
+  row.eta_neg_outer = free_surface<D>(s, -m.probe_x_outer) - m.depth;
+  row.eta_wall_pos = m.wall_extrapolation(row.eta_pos, row.eta_pos_outer);
+  row.eta_wall_neg = m.wall_extrapolation(row.eta_neg, row.eta_neg_outer);
   const ForceBlock fb = s.p.kernel == KernelKind::CubicSpline ? boundary_forces<D, KernelKind::CubicSpline>(s)
                                                               : boundary_forces<D, KernelKind::WendlandC2>(s);
   row.roof = fb.fz_roof;
   row.shear = fb.fx;
   row.moment = fb.moment;
+  ForceWindow roof = s.roof_window, shear = s.shear_window;
+  roof.add_sample(row.roof);
+  shear.add_sample(row.shear);
+  row.roof_peak = roof.hi, row.roof_impulse = roof.impulse;
+  row.shear_peak = shear.peak_abs(), row.shear_impulse = shear.impulse;
   // Kinetic energy (relative to the tank) and health, in fixed blocks combined in order.
   const auto& f = s.f;
   constexpr std::size_t grain = 4096;
@@ -181,11 +192,11 @@ ProbeRow measure(Sim<D>& s, double ag, HealthRow& health) {
 template <int D>
 Profile wall_pressure(const Sim<D>& s) {
   Profile pr;
-  for (int k = 0; k < s.model.nz_tank; ++k) {
+  for (int k = 0; k < s.model.pressure_points; ++k) {
     const double z = (k + 0.5) * s.p.dx;
     double vp = 0, pp = 0, vn = 0, pn = 0;
-    interpolate<D>(s, line_point<D>(s.model.probe_x, z), vp, pp);
-    interpolate<D>(s, line_point<D>(-s.model.probe_x, z), vn, pn);
+    interpolate<D>(s, line_point<D>(s.model.pressure_x, z), vp, pp);
+    interpolate<D>(s, line_point<D>(-s.model.pressure_x, z), vn, pn);
     pr.z.push_back(z);
     pr.p_pos.push_back(pp);
     pr.p_neg.push_back(pn);

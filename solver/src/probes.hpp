@@ -8,8 +8,12 @@
 
 namespace slosh::solver::detail {
 
+/// One row of probes.csv. eta_*: at the two elevation lines and extrapolated to the wall; roof and shear:
+/// the sample at t; *_peak and *_impulse over the output interval ending at t (from every time step).
 struct ProbeRow {
   double t = 0, ag = 0, eta_pos = 0, eta_neg = 0, ke = 0, roof = 0, shear = 0, moment = 0, mass = 0, dt = 0;
+  double eta_pos_outer = 0, eta_neg_outer = 0, eta_wall_pos = 0, eta_wall_neg = 0;
+  double roof_peak = 0, roof_impulse = 0, shear_peak = 0, shear_impulse = 0;
 };
 
 struct HealthRow {
@@ -17,12 +21,13 @@ struct HealthRow {
   double max_speed = 0, rho_min = 0, rho_max = 0, max_disp = -1, bottom_force = 0, thermal = 0;
 };
 
-/// Wall pressure on the two probe lines (x = +/- probe_x, y = 0), every dx in height.
+/// Wall pressure on the two pressure lines (x = +/- pressure_x, y = 0), every dx in height.
 struct Profile {
   std::vector<double> z, p_pos, p_neg, frac_pos, frac_neg;
 };
 
-/// Brings the grid and the equation of state up to date, then measures everything.
+/// Brings the grid and the equation of state up to date, then measures everything; the force peaks and
+/// impulses are those of the windows in `s` (with the sample at t), which the caller resets.
 template <int D>
 ProbeRow measure(Sim<D>& s, double ag, HealthRow& health);
 

@@ -87,6 +87,7 @@ void RunFiles::write_due(Sim<D>& sim, Bookkeeping& bk, double ag) {
     probes_out_ << probe_line(row);
     health_out_ << health_line(t, hr);
     ++bk.next_out;
+    sim.roof_window = ForceWindow{}, sim.shear_window = ForceWindow{};
   }
   if (ser || prof) {
     const Profile p = wall_pressure<D>(sim);
@@ -129,11 +130,12 @@ void RunFiles::summarise(RunSummary& s) const {
     std::stringstream ss(line);
     std::string item;
     while (std::getline(ss, item, ',')) v.push_back(std::strtod(item.c_str(), nullptr));
-    if (v.size() < 10) continue;
+    if (v.size() < kProbeColumns) continue;
     s.eta_max_m = std::max({s.eta_max_m, v[2], v[3]});
     s.eta_abs_max_m = std::max({s.eta_abs_max_m, std::abs(v[2]), std::abs(v[3])});
+    s.eta_wall_max_m = std::max({s.eta_wall_max_m, v[12], v[13]});
     s.ke_max_J_per_kg = std::max(s.ke_max_J_per_kg, v[4]);
-    s.roof_force_max_N = std::max(s.roof_force_max_N, v[5]);
+    s.roof_force_max_N = std::max(s.roof_force_max_N, v[14]);
     s.base_shear_abs_max_N = std::max(s.base_shear_abs_max_N, std::abs(v[6]));
     s.base_moment_abs_max_Nm = std::max(s.base_moment_abs_max_Nm, std::abs(v[7]));
     s.dt_min_s = std::min(s.dt_min_s, v[9]);
@@ -147,12 +149,19 @@ void RunFiles::write_run_json(const Sim<D>& sim, const RunSummary& s, const std:
   j["version"] = SLOSH_VERSION;
   j["status"] = status;
   if (!message.empty()) j["message"] = message;
-  j["config"] = config_json(cfg_);
+  j["config"] = cfg_.to_json();
   j["particles"] = {{"liquid", sim.f.n}, {"boundary", sim.bd.n}, {"total", sim.f.n + sim.bd.n}};
+  const double volume = static_cast<double>(sim.f.n) * model_.particle_volume();
   j["model_tank"] = {{"half_length_x_m", model_.half_x}, {"half_width_y_m", model_.half_y},
                      {"radius_m", model_.radius},        {"roof_m", model_.height},
-                     {"still_depth_m", model_.depth},    {"probe_x_m", model_.probe_x}};
+                     {"still_depth_m", model_.depth},    {"freeboard_m", model_.height - model_.depth},
+                     {"liquid_volume_m3", volume},       {"liquid_layers", model_.nz_fluid},
+                     {"layer_dz_m", model_.dz},          {"air_layer_dz_m", model_.dz_air},
+                     {"probe_x_m", model_.probe_x},      {"probe_x_outer_m", model_.probe_x_outer},
+                     {"pressure_x_m", model_.pressure_x}};
+  if (cfg_.dim == 2) j["model_tank"]["liquid_volume_note"] = "m^2 per metre of width (2D)";
   j["particle_mass_kg"] = sim.p.mass;
+  j["boundary_particle_mass_kg"] = sim.p.mass_b;
   j["steps"] = sim.step;
   j["t_end_s"] = sim.t;
   j["wall_s_this_process"] = wall;
@@ -161,6 +170,7 @@ void RunFiles::write_run_json(const Sim<D>& sim, const RunSummary& s, const std:
   j["thermal_energy_J"] = sim.thermal;
   j["peaks"] = {{"eta_max_m", s.eta_max_m},
                 {"eta_abs_max_m", s.eta_abs_max_m},
+                {"eta_wall_max_m", s.eta_wall_max_m},
                 {"roof_force_max_N", s.roof_force_max_N},
                 {"base_shear_abs_max_N", s.base_shear_abs_max_N},
                 {"base_moment_abs_max_Nm", s.base_moment_abs_max_Nm},

@@ -109,7 +109,9 @@ RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::ato
       if (land) sim.t = target;
       sim.dt = sim.cfl_dt();
       write_outputs();
-      if (progress) progress(Progress{sim.t, cfg.duration, sim.step, seconds_since(wall0)});
+      if (progress)
+        progress(Progress{sim.t, cfg.duration, sim.step, seconds_since(wall0), h, sim.last.roof_fz,
+                          sim.last.wall_fx});
       if (cfg.checkpoint_minutes > 0.0 && seconds_since(last_ckpt) >= 60.0 * cfg.checkpoint_minutes)
         checkpoint();
     }

@@ -12,7 +12,11 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   const int d = c.dim;
   p.dx = c.dx;
   p.h = c.smoothing_length();
-  p.mass = c.rho0 * std::pow(c.dx, d);  // m = rho0 dx^d (solver.md section 1)
+  // m = rho0 x the volume a particle stands for (solver.md sections 1, 2): rho0 dx^d on the one lattice;
+  // rho0 dx^(d-1) dz where the depth is not whole layers; the cylinder's liquid rings hold pi R^2 D exactly.
+  const bool lattice = m.uniform && m.cell_area == std::pow(c.dx, d - 1);
+  p.mass = lattice ? c.rho0 * std::pow(c.dx, d) : c.rho0 * m.particle_volume();
+  p.mass_b = m.uniform ? c.rho0 * std::pow(c.dx, d) : c.rho0 * std::pow(c.dx, d - 1) * m.dz;
   p.rho0 = c.rho0;
   p.gamma = c.gamma;
   p.c0 = c.sound_speed();
@@ -36,7 +40,6 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
 #if defined(__x86_64__) && defined(__GNUC__)
   p.avx512 = __builtin_cpu_supports("avx512f");
 #endif
-  (void)m;
   return p;
 }
 

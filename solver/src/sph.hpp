@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,28 @@ namespace slosh::solver::detail {
 /// Per-block results of one rate evaluation, combined in block order.
 struct EvalStats {
   double max_mu = 0.0, max_acc = 0.0, max_u = 0.0, de = 0.0;
+  double wall_fx = 0.0;  ///< x force of the liquid on all boundary particles (base shear), N (N/m in 2D)
+  double roof_fz = 0.0;  ///< vertical force of the liquid on the roof particles, positive upward
   std::size_t nonfinite = 0;
+};
+
+/// Extremes and impulse of a force over one output interval, from its value at every time step (an impact
+/// lasts milliseconds: one sample per interval misses it, solver.md section 3).
+struct ForceWindow {
+  double hi = -std::numeric_limits<double>::infinity();
+  double lo = std::numeric_limits<double>::infinity();
+  double impulse = 0.0;  ///< sum of F dt over the steps, N s
+  /// The force F of one step of length dt.
+  void add_step(double F, double dt) {
+    add_sample(F);
+    impulse += F * dt;
+  }
+  /// A value seen without a duration (the sample at the output time).
+  void add_sample(double F) {
+    hi = std::max(hi, F);
+    lo = std::min(lo, F);
+  }
+  double peak_abs() const { return std::max(std::abs(hi), std::abs(lo)); }
 };
 
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
@@ -31,11 +53,12 @@ class Sim {
  public:
   Sim(const SimulationConfig& config, bool allocate = true);
 
-  // --- state (checkpointed: t, dt, step, thermal, bad_since, the particle arrays)
+  // --- state (checkpointed: t, dt, step, thermal, bad_since, the force windows, the particle arrays)
   double t = 0.0, dt = 0.0;
   std::uint64_t step = 0;
   double thermal = 0.0;     ///< integrated thermal energy of the liquid (diagnostic), J (J/m in 2D)
   double bad_since = -1.0;  ///< time since which some density is outside [0.9, 1.1] rho0, -1 if none
+  ForceWindow roof_window, shear_window;  ///< since the last probe row (RunFiles resets them)
 
   SimulationConfig cfg;
   TankModel model;

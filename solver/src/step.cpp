@@ -57,7 +57,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   Fluid<D>& f = sim.f;
   Boundary<D>& bd = sim.bd;
   const Source<D, T> fs = source_t<D, T>(f), bs = source_t<D, T>(bd);
-  const PairConsts<T> pc(p), pc_wall(p.wall_pairs());
+  const PairConsts<T> pc(p), pc_wall(p.wall_pairs()), pc_from_wall(p.wall_pairs_from_wall());
   const T rc2 = T(p.rc2);
   const bool avx512 = p.avx512;
   EvalStats st;
@@ -95,14 +95,18 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       st.max_u = std::max(st.max_u, std::sqrt(umag));
       if (!std::isfinite(check + f.drho[a])) ++st.nonfinite;
     }
-    // Boundary particles only need the continuity equation, from liquid neighbours (boundaries are at rest).
+    // Boundary particles: the continuity equation from liquid neighbours (boundaries are at rest), and the
+    // force of the liquid on them, m_a times the pair terms with the liquid-wall constants: the reaction to
+    // the liquid's acceleration from these pairs (momentum-consistent probes, solver.md section 3).
     for (std::size_t a = b0; a < b1; ++a) {
       std::array<T, D> xa;
-      const auto op = op_at<D, K, T, General, false>(pc, sim.ker, fs, bs, a, bd.pr[a], xa);
+      const auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.pr[a], xa);
       typename RateOp<D, K, T, General>::Acc s{};
       gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
       bd.drho[a] = lane_sum(s.cont);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
+      st.wall_fx += p.mass_b * lane_sum(s.acc[0]);
+      if (bd.type[a] == kRoof) st.roof_fz += p.mass_b * lane_sum(s.acc[D - 1]);
     }
   }
   return st;
@@ -129,6 +133,8 @@ EvalStats Sim<D>::evaluate_k(double ag) {
     all.max_acc = std::max(all.max_acc, b.max_acc);
     all.max_u = std::max(all.max_u, b.max_u);
     all.de += b.de;
+    all.wall_fx += b.wall_fx;
+    all.roof_fz += b.roof_fz;
     all.nonfinite += b.nonfinite;
   }
   if (all.nonfinite > 0)
@@ -163,7 +169,7 @@ void Sim<D>::shepard_k() {
         for (int d = 0; d < D; ++d) xa[d] = f.x[d][a];
         typename ShepardOp<D, K>::Acc s{};
         gather<D, true>(g, rows, g.fstart, fs.x, xa, p.rc2, op, s);
-        op.src = bs;
+        op.src = bs, op.p.mass = p.mass_b;
         gather<D, false>(g, rows, g.bstart, bs.x, xa, p.rc2, op, s);
         out[a] = lane_sum(s.num) / lane_sum(s.den);
       }
@@ -253,6 +259,10 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
   }
   last = s2;
   thermal += h * s2.de;
+  // The wall forces of the rates that advance the step (at n + 1/2): their sum times h is exactly the
+  // momentum the walls gave the liquid over the step.
+  roof_window.add_step(s2.roof_fz, h);
+  shear_window.add_step(s2.wall_fx, h);
   t += h;
   ++step;
   check_health();

@@ -44,6 +44,7 @@ std::vector<std::map<std::string, std::string>> rows(const fs::path& p) {
     std::map<std::string, std::string> r;
     std::size_t k = 0;
     for (std::string c; std::getline(ss, c, ',') && k < head.size(); ++k) r[head[k]] = c;
+    for (; k < head.size(); ++k) r[head[k]] = "";  // trailing empty cells
     out.push_back(r);
   }
   return out;
@@ -75,9 +76,27 @@ TEST_CASE("study smoke with the real records: every table row, real Kobe and Nor
   for (const auto& r : t1)
     MESSAGE(r.at("tank") << " " << r.at("motion") << " r = " << r.at("corr_sph_analytic") << " (paper "
                          << r.at("corr_paper") << ")");
+  // The 95 % cases keep the 0.15 m freeboard exactly (2.85 m is 9.5 layers of dx 0.3 m), and at this dx
+  // (2h = 0.96 m) their roof cells are flagged, in the terminal, Table 3 and the report.
+  const std::string e = slosh::read_text_file(err);
+  CHECK(e.find("WARNING: cases rect-95-*: not resolved at dx = 0.3 m: 2h = 0.956 m > freeboard 0.150 m") !=
+        std::string::npos);
+  CHECK(e.find("WARNING: cases circ-95-*") != std::string::npos);
+  CHECK(e.find("WARNING: cases rect-67-*") == std::string::npos);
+  const json run = json::parse(slosh::read_text_file(out / "cases/rect-95-kobe/run.json"));
+  CHECK(run["model_tank"]["still_depth_m"].get<double>() == doctest::Approx(2.85).epsilon(1e-12));
+  CHECK(run["model_tank"]["freeboard_m"].get<double>() == doctest::Approx(0.15).epsilon(1e-9));
+  for (const auto& r : t3) {
+    const std::string which = r.at("tank") + "-" + r.at("fill_pct") + "-" + r.at("motion");
+    CAPTURE(which);
+    CHECK((r.at("roof_flag").find("2h = 0.956 m > freeboard 0.150 m") != std::string::npos) ==
+          (r.at("fill_pct") == "95"));
+    CHECK(!r.at("roof_sph_kN").empty());  // the number is kept beside the flag
+  }
   const std::string html = slosh::read_text_file(out / "report.html");
   CHECK(html.find("Table 1") != std::string::npos);
   CHECK(html.find("Table 3") != std::string::npos);
+  CHECK(html.find("roof interacts with still water at this resolution") != std::string::npos);
   std::size_t imgs = 0;
   for (std::size_t p = html.find("data:image/png;base64,"); p != std::string::npos;
        p = html.find("data:image/png;base64,", p + 1))

@@ -27,7 +27,8 @@ void check_at_rest(SimulationConfig c, double plan_area, const char* name) {
   const auto probes = slosh::test::read_csv_rows(s.probes_csv);
   REQUIRE(health.size() > 10);
   const auto& last = health.back();
-  const double depth = std::round(c.fill / c.dx) * c.dx;
+  const double depth = c.fill;  // placed exactly (solver.md section 2)
+  const double dz = c.fill / std::round(c.fill / c.dx);
   const double p_expected = c.rho0 * c.gravity * depth;
   const double p_bottom = -last[6] / plan_area;  // the liquid pushes the bottom down (Fz < 0)
   double max_disp = 0, outside = 0;
@@ -44,7 +45,7 @@ void check_at_rest(SimulationConfig c, double plan_area, const char* name) {
   CHECK(max_disp < 0.1 * c.dx);                       // solver.md 6.3: 0.1 dx
   CHECK(outside == 0);
   CHECK(mass_dev == 0.0);
-  CHECK(mass0 == doctest::Approx(c.rho0 * std::pow(c.dx, c.dim) * s.particles.fluid).epsilon(1e-12));
+  CHECK(mass0 == doctest::Approx(c.rho0 * std::pow(c.dx, c.dim - 1) * dz * s.particles.fluid).epsilon(1e-12));
   std::filesystem::remove_all(c.out_dir);
 }
 }  // namespace
@@ -56,6 +57,16 @@ TEST_CASE("hydrostatic: 2D tank at rest for 2 s") {
   c.fill = 0.5;
   c.dx = 0.05;
   check_at_rest(c, 1.0, "2D");
+}
+
+TEST_CASE("hydrostatic: 2D tank at rest, depth not a whole number of layers") {
+  // 0.475 m at dx 0.05 m: 10 layers of 0.0475 m (the exact depth of solver.md section 2), 0.125 m freeboard.
+  SimulationConfig c;
+  c.dim = 2;
+  c.tank = slosh::Tank::parse("box:L=1,B=1,H=0.6");
+  c.fill = 0.475;
+  c.dx = 0.05;
+  check_at_rest(c, 1.0, "2D-partial");
 }
 
 // 3D with the Wendland C2 kernel (solver.md option): 0.048 dx, bottom pressure +0.08 % (measured). The

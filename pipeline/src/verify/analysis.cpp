@@ -30,44 +30,7 @@ bool glob_match(const std::string& p, const std::string& s) {
   return i == p.size();
 }
 
-nlohmann::json sim_config_json(const solver::SimulationConfig& c) {
-  return {{"tank", c.tank.spec()},
-          {"fill", c.fill},
-          {"dim", c.dim},
-          {"excitation", c.excitation.label},
-          {"excitation_kind", static_cast<int>(c.excitation.kind)},
-          {"a0", c.excitation.a0},
-          {"frequency", c.excitation.frequency},
-          {"record_n", c.excitation.record.size()},
-          {"record_dt", c.excitation.record.dt},
-          {"record_peak", c.excitation.record.peak_abs()},
-          {"initial_tilt", c.initial_tilt},
-          {"dx", c.dx},
-          {"duration", c.duration},
-          {"start", c.start},
-          {"output_dt", c.output_dt},
-          {"pressure_times", c.pressure_times},
-          {"pressure_series_dt", c.pressure_series_dt},
-          {"kernel", c.kernel},
-          {"coefh", c.coefh},
-          {"coefsound", c.coefsound},
-          {"rho0", c.rho0},
-          {"gamma", c.gamma},
-          {"gravity", c.gravity},
-          {"viscosity", c.viscosity},
-          {"alpha", c.alpha},
-          {"nu", c.nu},
-          {"viscosity_sound_speed", c.viscosity_sound_speed},
-          {"delta", c.delta},
-          {"shepard_every", c.shepard_every},
-          {"xsph", c.xsph},
-          {"tensile", c.tensile},
-          {"integrator", c.integrator},
-          {"cfl", c.cfl},
-          {"first_dt", c.first_dt},
-          {"boundary_layers", c.boundary_layers},
-          {"track_displacement", c.track_displacement}};
-}
+nlohmann::json sim_config_json(const solver::SimulationConfig& c) { return c.result_json(); }
 
 double max_abs(const std::vector<double>& v) {
   double m = 0;

@@ -246,7 +246,7 @@ Case decay_case(const DecaySpec& s) {
 /// liquid cannot: alone it caps the correlation near 0.89); probe lines 2h inside the walls (the column
 /// next to a dynamic wall is nearly pinned; at h the peak reads 34 % low); delta-SPH 0.1 with alpha = 0.01
 /// (solver.md §1 allows it for coarse runs; the paper's alpha = 0.1 reads -15 % at L/dx = 30).
-CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
+CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id, double f) {
   const SimRun& r = env.sim(id);
   const auto& c = r.config;
   TimeSeries ag;
@@ -272,6 +272,7 @@ CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
                              "analytic.md §4 recipe 2 (8 modes, zeta 0.5 %); bound solver.md §6 test 5"));
   out.rows.push_back(rel_row("peak |(eta+ - eta-)/2|, 0-10 s", max_abs(s), max_abs(a), 0.10, "m",
                              "analytic modal solution at the probe x; tolerance solver.md §6 test 5"));
+  sph::probe_reading_rows(r, 1.5 / f, f, false, out.rows, nullptr);
   sph::mass_rows(r, out.rows, "harmonic");
   auto& p = out.figure.emplace().panels.emplace_back();
   out.figure->title = fmt::format("Harmonic base motion {}, {}D {}, dx = {} m", c.excitation.label, c.dim,
@@ -288,14 +289,7 @@ CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id) {
 Case harmonic_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx) {
   auto cfg = config(tank, fill, dim, dx, 10.0);
   const double f = 0.5 / sph::linear_period(cfg), a0 = 0.03 * kGravity, ramp = 1.5 / f;
-  TimeSeries ag;
-  ag.dt = 0.001;
-  for (double t = 0; t <= cfg.duration + 0.5 + 1e-12; t += ag.dt) {
-    const double w = t < ramp ? 0.5 * (1 - std::cos(kPi * t / ramp)) : 1.0;
-    ag.values.push_back(w * a0 * std::sin(2 * kPi * f * t));
-  }
-  cfg.excitation = solver::Excitation::from_record(
-      ag, fmt::format("harmonic:a0=0.03g,f={:.4f} ramped over {:.2f} s", f, ramp));
+  cfg.excitation = sph::ramped_harmonic(a0, f, cfg.duration);
   cfg.alpha = 0.01, cfg.delta = 0.1;
   cfg.probe_inset = 2 * cfg.smoothing_length();
   const std::string id = sim_id(cfg, "harmonic");
@@ -308,7 +302,7 @@ Case harmonic_case(const std::string& cid, const std::string& tank, double fill,
   c.settings = {
       {"tank", tank}, {"fill_m", fill}, {"dim", dim},    {"dx_m", dx},   {"a0_g", 0.03},
       {"f_hz", f},    {"ramp_s", ramp}, {"alpha", 0.01}, {"delta", 0.1}, {"probe_inset_m", cfg.probe_inset}};
-  c.run = [id](const CaseEnv& env) { return run_harmonic_sph(env, id); };
+  c.run = [id, f](const CaseEnv& env) { return run_harmonic_sph(env, id, f); };
   return c;
 }
 
@@ -316,6 +310,7 @@ Case harmonic_case(const std::string& cid, const std::string& tank, double fill,
 
 std::vector<Case> sph_exec_cases(Level level);    // cases_sph_exec.cpp
 std::vector<Case> sph_kernel_cases(Level level);  // cases_kernel.cpp
+Case probe_lines_case();                          // cases_probes.cpp
 
 std::vector<Case> sph_cases(Level level) {
   const bool quick = level == Level::Quick;
@@ -410,6 +405,10 @@ std::vector<Case> sph_cases(Level level) {
                              "3 % (solver.md §6 test 4, 3D coarse)"}));
   }
   cs.push_back(harmonic_case("sph.box2d.harmonic", box2h, 0.4, 2, 0.02));
+  // Each wall elevation reading against the modal solution at its own x, 3 % at L/dx = 60: full level (at
+  // alpha 0.01 + delta 0.1 the readings are 5 % (wall), 7 % (2h) and 12 % (3h) low, the forced response of
+  // the dynamic-boundary solver; the quick harmonic case reports the same rows at L/dx = 30).
+  if (!quick) cs.push_back(probe_lines_case());
   if (!quick) {
     cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
     cs.push_back(harmonic_case("sph.cyl3d.harmonic", cyl, 0.6, 3, 0.1));

@@ -79,6 +79,14 @@ Probes read_probes(const std::filesystem::path& csv) {
   p.moment = take(c, "base_moment_Nm", csv);
   p.mass = take(c, "mass_kg", csv);
   p.dt = take(c, "dt_s", csv);
+  p.eta_pos_outer = take(c, "eta_pos_outer_m", csv);
+  p.eta_neg_outer = take(c, "eta_neg_outer_m", csv);
+  p.eta_wall_pos = take(c, "eta_wall_pos_m", csv);
+  p.eta_wall_neg = take(c, "eta_wall_neg_m", csv);
+  p.roof_peak = take(c, "roof_force_peak_N", csv);
+  p.roof_impulse = take(c, "roof_impulse_Ns", csv);
+  p.shear_peak = take(c, "base_shear_peak_N", csv);
+  p.shear_impulse = take(c, "base_shear_impulse_Ns", csv);
   return p;
 }
 

@@ -242,7 +242,8 @@ CaseResult collect(const Case& c, const RunSummary& s) {
 void add_sims(TaskGraph& g, const Case& c, const fs::path& out, const std::string& build, int threads,
               std::map<std::string, json>& seen, std::vector<Task>& whole) {
   for (const auto& s : c.sims) {
-    const json cfg = sim_config_json(s.config);
+    json cfg = sim_config_json(s.config);
+    cfg["whole_budget"] = s.whole_budget;  // how it is scheduled must agree too
     if (auto it = seen.find(s.id); it != seen.end()) {
       if (it->second != cfg)
         throw std::logic_error("verify: two cases define simulation '" + s.id + "' differently");

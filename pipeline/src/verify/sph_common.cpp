@@ -25,7 +25,7 @@ solver::SimulationConfig config(const std::string& tank, double fill, int dim, d
 }
 
 double linear_period(const solver::SimulationConfig& c) {
-  const double depth = std::lround(c.fill / c.dx) * c.dx;
+  const double depth = c.fill;  // the solver places the requested depth exactly (geometry.hpp, TankModel)
   double k = 0;
   if (c.tank.is_box())
     k = kPi / (std::lround(c.tank.length / c.dx) * c.dx);
@@ -55,6 +55,18 @@ void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& lab
 
 plot::Series series(std::string label, std::vector<double> x, std::vector<double> y, std::string style) {
   return plot::Series{std::move(label), std::move(x), std::move(y), std::move(style)};
+}
+
+solver::Excitation ramped_harmonic(double a0, double f, double duration) {
+  const double ramp = 1.5 / f;
+  TimeSeries ag;
+  ag.dt = 0.001;
+  for (double t = 0; t <= duration + 0.5 + 1e-12; t += ag.dt) {
+    const double w = t < ramp ? 0.5 * (1 - std::cos(kPi * t / ramp)) : 1.0;
+    ag.values.push_back(w * a0 * std::sin(2 * kPi * f * t));
+  }
+  return solver::Excitation::from_record(
+      ag, fmt::format("harmonic:a0={:.4g}g,f={:.4f} ramped over {:.2f} s", a0 / kGravity, f, ramp));
 }
 
 }  // namespace slosh::pipeline::verify::sph

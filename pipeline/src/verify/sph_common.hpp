@@ -16,6 +16,17 @@ solver::SimulationConfig config(const std::string& tank, double fill, int dim, d
 /// w^2 = g k tanh(k D), k = pi/L; §2.3 k = lambda_1/R with lambda_1 from j1p_zero(1).
 double linear_period(const solver::SimulationConfig& c);
 
+/// a_g = w(t) a0 sin(2 pi f t) sampled every 1 ms, with the amplitude ramped in as w = (1 - cos)/2 over 1.5
+/// forcing periods (from rest the undamped reference keeps a free first-mode vibration that a damped SPH
+/// liquid cannot; the ramp keeps it small).
+solver::Excitation ramped_harmonic(double a0, double f, double duration);
+
+/// Rows comparing each wall elevation reading of a harmonic run (the lines 2h and 3h inside the walls, the
+/// extrapolation to the wall) with the modal solution at its own x: the amplitude at the forcing frequency f
+/// after t0 (checked within 3 %, or reported) and the correlation; one figure panel each when `fig` is given.
+void probe_reading_rows(const SimRun& r, double t0, double f, bool checked, std::vector<Row>& rows,
+                        plot::Figure* fig);
+
 /// "box2d", "box3d", "cyl3d".
 std::string geometry_name(const solver::SimulationConfig& c);
 

@@ -95,8 +95,11 @@ struct SolverSettings {
   double cfl = 0.2;
   int boundary_layers = 2;
   std::string cylinder_liquid = "rings";  ///< "rings" | "cartesian" (the paper's; solver.md 2)
-  double output_dt = 0.01;                ///< probe interval, s
-  double vtk_dt = 0.0;                    ///< VTK snapshot interval, s (0 = off; paper Fig. 10 needs it)
+  /// Wall elevation lines this many smoothing lengths inside the walls (solver.md 3: 2h, clear of the
+  /// layer that dynamic boundary particles pin; a second line lies h further in, for the wall extrapolation).
+  double probe_inset_h = 2.0;
+  double output_dt = 0.01;  ///< probe interval, s
+  double vtk_dt = 0.0;      ///< VTK snapshot interval, s (0 = off; paper Fig. 10 needs it)
   std::vector<double> pressure_times{2.3, 2.7, 3.0};  ///< s from the window start (paper Figs. 15, 16)
   double checkpoint_minutes = 5.0;
   int concurrent_cases = 1;  ///< SPH cases at once (each gets threads / concurrent_cases threads)

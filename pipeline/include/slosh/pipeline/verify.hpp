@@ -104,6 +104,10 @@ struct CaseOutput {
 /// SPH probes read back from probes.csv (solver.md §3), plus health.csv and run.json.
 struct Probes {
   std::vector<double> t, ag, eta_pos, eta_neg, ke, roof, shear, moment, mass, dt;
+  /// The outer lines (h further in), the extrapolation to the wall, and the per-interval force peaks and
+  /// impulses (solver/include/slosh/solver/simulation.hpp, run_simulation).
+  std::vector<double> eta_pos_outer, eta_neg_outer, eta_wall_pos, eta_wall_neg;
+  std::vector<double> roof_peak, roof_impulse, shear_peak, shear_impulse;
   double probe_x = kNaN;  ///< |x| of the wall probe lines (from the header), m
 };
 struct Health {

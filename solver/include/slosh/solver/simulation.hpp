@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "slosh/common/tank.hpp"
 #include "slosh/common/time_series.hpp"
 #include "slosh/common/units.hpp"
@@ -66,9 +68,10 @@ struct SimulationConfig {
   double vtk_dt = 0.0;      ///< VTK particle snapshot interval, s (0 = off)
   std::vector<double> pressure_times;  ///< wall pressure profiles written at these times, s
   double pressure_series_dt = 0.1;     ///< low-rate wall pressure time series interval, s (0 = off)
-  /// Distance of the wall probe lines inside the inner surface, m; 0 = one smoothing length h (solver.md 3).
-  /// With dynamic boundaries the liquid column next to a wall is nearly pinned, and a line at h reads the
-  /// wall elevation 25-40 % low (measured, 2D L/dx = 30 and 60); 2h is clear of it.
+  /// Distance of the wall elevation lines inside the inner surface, m; 0 = two smoothing lengths, 2h
+  /// (solver.md 3). With dynamic boundaries the liquid column next to a wall is nearly pinned, and a line at
+  /// h reads the wall elevation 25-40 % low (measured, 2D L/dx = 30 and 60); 2h is clear of it. A second
+  /// line lies h further in; the elevation at the wall is extrapolated from the two (probes.csv).
   double probe_inset = 0.0;
 
   // --- formulation (solver.md section 1)
@@ -119,6 +122,14 @@ struct SimulationConfig {
   double smoothing_length() const;
   /// Reference sound speed c0 = coefsound sqrt(g D), m/s.
   double sound_speed() const;
+  /// Distance of the wall elevation lines inside the wall: probe_inset, or 2h when it is 0, m.
+  double probe_distance() const;
+  /// Every field by name, with units ("dx_m"), plus the derived h_m and c0_m_s and the excitation's details
+  /// ("motion_detail": kind, parameters, sample count, dt and a checksum of the samples): run.json "config".
+  nlohmann::json to_json() const;
+  /// to_json() without the fields that cannot change a run's result (threads, out_dir, resume,
+  /// checkpoint_minutes, quiet, max_memory_fraction): what hashes, simulation ids and checkpoints compare.
+  nlohmann::json result_json() const;
 };
 
 struct ParticleCounts {
@@ -144,6 +155,10 @@ struct Progress {
   double duration = 0.0;    ///< simulated time at the end, s
   std::uint64_t steps = 0;  ///< time steps taken (including those before a resume)
   double wall_s = 0.0;      ///< wall seconds of this process's run so far
+  double step_dt = 0.0;     ///< length of the step just taken, s
+  /// Forces of the liquid at the middle of that step (the rates that advanced it): on the roof, upward, and
+  /// along x on the whole tank (base shear), N (N/m in 2D); probes.csv sums them into peaks and impulses.
+  double roof_force_N = 0.0, base_shear_N = 0.0;
 };
 using ProgressFn = std::function<void(const Progress&)>;
 
@@ -160,9 +175,10 @@ struct RunSummary {
   double wall_s = 0.0;      ///< wall seconds of this process's run
   bool resumed = false;
   // Peaks over the probes written by this run and any resumed part (from probes.csv).
-  double eta_max_m = 0.0;         ///< max over both walls of eta (run-up), m
-  double eta_abs_max_m = 0.0;     ///< max |eta| over both walls, m
-  double roof_force_max_N = 0.0;  ///< max upward roof force, N (N/m in 2D)
+  double eta_max_m = 0.0;         ///< max over both elevation lines of eta (run-up), m
+  double eta_abs_max_m = 0.0;     ///< max |eta| over both elevation lines, m
+  double eta_wall_max_m = 0.0;    ///< max over both walls of eta extrapolated to the wall, m
+  double roof_force_max_N = 0.0;  ///< max upward roof force over every time step, N (N/m in 2D)
   double base_shear_abs_max_N = 0.0;
   double base_moment_abs_max_Nm = 0.0;
   double ke_max_J_per_kg = 0.0;
@@ -173,7 +189,9 @@ struct RunSummary {
 
 /// Runs (or resumes) a simulation and writes into config.out_dir:
 ///   probes.csv
-///   t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,base_moment_Nm,mass_kg,dt_s
+///   t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,base_moment_Nm,mass_kg,dt_s,
+///   eta_pos_outer_m,eta_neg_outer_m,eta_wall_pos_m,eta_wall_neg_m,roof_force_peak_N,roof_impulse_Ns,
+///   base_shear_peak_N,base_shear_impulse_Ns
 ///   health.csv, pressure_tT.TTT.csv, pressure_series.csv, vtk/*.vtp (+ particles.pvd), run.json,
 ///   checkpoint.bin
 /// Throws InputError (bad config, not enough memory), IoError, NumericalError (instability: names the time,
