@@ -170,6 +170,45 @@ TaskGraph TaskGraph::select(const std::string& pattern) const {
   return g;
 }
 
+TaskGraph TaskGraph::select_ids(const std::vector<std::string>& ids) const {
+  std::vector<bool> keep(tasks_.size(), false);
+  std::vector<std::size_t> stack;
+  for (const auto& id : ids) stack.push_back(index(id));
+  while (!stack.empty()) {
+    const std::size_t i = stack.back();
+    stack.pop_back();
+    if (keep[i]) continue;
+    keep[i] = true;
+    for (std::size_t d : dep_indices(i)) stack.push_back(d);
+  }
+  TaskGraph g;
+  for (std::size_t i = 0; i < tasks_.size(); ++i)
+    if (keep[i]) g.add(tasks_[i]);
+  return g;
+}
+
+std::string TaskGraph::fingerprint() const {
+  json all = json::array();
+  for (const auto& t : tasks_)
+    all.push_back({t.id, t.kind, t.version, t.heavy, t.runs_after_failure, t.deps, t.inputs});
+  return fnv1a64_hex(canonical(all));
+}
+
+std::vector<std::vector<std::string>> balance_shares(const WorkEstimate& work, int n) {
+  if (n < 1) throw std::invalid_argument("balance_shares: need at least one share");
+  std::vector<std::pair<std::string, double>> items(work.begin(), work.end());  // sorted by id
+  std::stable_sort(items.begin(), items.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::vector<std::vector<std::string>> shares(static_cast<std::size_t>(n));
+  std::vector<double> load(static_cast<std::size_t>(n), 0.0);
+  for (const auto& [id, cost] : items) {
+    const auto k = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    shares[k].push_back(id);
+    load[k] += cost;
+  }
+  return shares;
+}
+
 // -------------------------------------------------------------------------------------------- context
 
 Context::Context(const TaskGraph& graph, std::size_t index, const RunOptions& options, ProgressSink& sink,

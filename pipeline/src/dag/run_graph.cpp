@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "claim.hpp"
 #include "slosh/common/io.hpp"
 #include "slosh/pipeline/dag.hpp"
 
@@ -93,15 +94,76 @@ json result_json(const TaskResult& r, const std::string& digest, const json& fil
           {"end", r.end},
           {"seconds", r.seconds},
           {"threads", r.threads},
+          {"ran_on", r.ran_on},
           {"outputs", r.outputs},
           {"output_digest", digest},
           {"files", files}};
 }
 
+// The inverse of result_json() for the fields a stamp or a remote entry carries.
+void result_from_json(const json& e, TaskResult& r, std::string& digest, json& files) {
+  r.status = parse_task_status(e.value("status", "failed"));
+  r.error = e.value("error", "");
+  r.outputs = e.value("outputs", json::object());
+  r.start = e.value("start", "");
+  r.end = e.value("end", "");
+  r.seconds = e.value("seconds", 0.0);
+  r.threads = e.value("threads", r.threads);
+  r.ran_on = e.value("ran_on", json::object());
+  digest = e.value("output_digest", "");
+  files = e.value("files", json::object());
+}
+
+json placement(const RunOptions& o) {
+  json where = detail::this_process();
+  if (o.ran_on.is_object()) where.update(o.ran_on);
+  return where;
+}
+
+using DepStates = std::map<std::string, std::pair<TaskStatus, std::string>>;
+
+// Runs task i's body here; fills res (status, outputs, error, times, ran_on), the digest and the files.
+void run_body(const TaskGraph& g, std::size_t i, const RunOptions& o, ProgressSink& sink, int threads,
+              const std::map<std::string, json>& dep_out, const DepStates& dep_state, TaskResult& res,
+              std::string& digest, json& files) {
+  const Task& t = g.task(i);
+  res.start = utc_now();
+  res.threads = threads;
+  res.ran_on = placement(o);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    Context ctx(g, i, o, sink, res.input_hash, threads, &dep_out, &dep_state);
+    res.outputs = t.run(ctx);
+    if (!res.outputs.is_object()) res.outputs = json{{"value", res.outputs}};
+    std::string missing;
+    files = describe_files(o.out_dir, res.outputs, missing);
+    if (!missing.empty()) throw std::runtime_error("declared output '" + missing + "' was not written");
+    res.status = TaskStatus::Done;
+    digest = fnv1a64_hex(canonical({{"outputs", res.outputs}, {"files", files}}));
+  } catch (const CancelledError& e) {
+    res.status = TaskStatus::Cancelled;
+    res.error = e.what();
+  } catch (const std::exception& e) {
+    res.status = TaskStatus::Failed;
+    res.error = e.what();
+  } catch (...) {
+    res.status = TaskStatus::Failed;
+    res.error = "unknown exception";
+  }
+  if (res.status != TaskStatus::Done) res.outputs = json::object();
+  res.end = utc_now();
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 class GraphRun {
  public:
-  GraphRun(const TaskGraph& g, const RunOptions& o)
-      : g_(g), o_(o), sink_(o.progress ? *o.progress : null_), results_(g.size()), digests_(g.size()) {
+  GraphRun(const TaskGraph& g, Executor& ex, const RunOptions& o)
+      : g_(g),
+        ex_(ex),
+        o_(o),
+        sink_(o.progress ? *o.progress : null_),
+        results_(g.size()),
+        digests_(g.size()) {
     for (std::size_t i = 0; i < g.size(); ++i) {
       results_[i].id = g.task(i).id;
       results_[i].kind = g.task(i).kind;
@@ -115,7 +177,7 @@ class GraphRun {
   void attempt(std::size_t i, int threads) {
     const Task& t = g_.task(i);
     std::map<std::string, json> dep_out;
-    std::map<std::string, std::pair<TaskStatus, std::string>> dep_state;
+    DepStates dep_state;
     json dep_hashes = json::object();
     std::string blocker;
     {
@@ -135,23 +197,24 @@ class GraphRun {
     std::string digest;
     json files = json::object();
     const fs::path stamp_path = o_.out_dir / ".tasks" / stamp_name(t.id);
+    std::optional<Held> claim;  // held until the stamp is written, below
     if (o_.cancel && o_.cancel->load()) {
       res.status = TaskStatus::Cancelled;
       res.error = "not started: run interrupted";
     } else if (!blocker.empty() && !t.runs_after_failure) {
       res.status = TaskStatus::Skipped;
       res.error = "skipped because " + blocker;
-    } else if (auto st = read_json(stamp_path);
-               !o_.force && st && reusable(*st, res.input_hash, o_.out_dir)) {
-      res.status = TaskStatus::Reused;
-      res.outputs = st->value("outputs", json::object());
-      res.start = st->value("start", "");
-      res.end = st->value("end", "");
-      res.seconds = st->value("seconds", 0.0);
-      digest = st->value("output_digest", "");
-      files = st->value("files", json::object());
+    } else if (!o_.force && reuse(stamp_path, res, digest, files)) {
     } else {
-      execute(t, i, threads, res, dep_out, dep_state, digest, files);
+      // Claimed while it runs: a process that finds it claimed waits, then reuses what the holder wrote.
+      claim = wait_for_claim(t.id, stamp_path);
+      if (!claim) {
+        res.status = TaskStatus::Cancelled;
+        res.error = "not started: run interrupted while another process held the task";
+      } else if (!o_.force && claim->waited && reuse(stamp_path, res, digest, files)) {
+      } else {
+        run(i, threads, res, dep_out, dep_state, digest, files);
+      }
     }
     if (res.status != TaskStatus::Reused)
       sink_.task_finished(t.id, res.status, res.seconds, res.error);
@@ -173,35 +236,73 @@ class GraphRun {
   }
 
  private:
-  void execute(const Task& t, std::size_t i, int threads, TaskResult& res,
-               const std::map<std::string, json>& dep_out,
-               const std::map<std::string, std::pair<TaskStatus, std::string>>& dep_state,
-               std::string& digest, json& files) {
-    sink_.task_started(t.id, t.kind);
-    res.start = utc_now();
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      Context ctx(g_, i, o_, sink_, res.input_hash, threads, &dep_out, &dep_state);
-      res.outputs = t.run(ctx);
-      if (!res.outputs.is_object()) res.outputs = json{{"value", res.outputs}};
-      std::string missing;
-      files = describe_files(o_.out_dir, res.outputs, missing);
-      if (!missing.empty()) throw std::runtime_error("declared output '" + missing + "' was not written");
-      res.status = TaskStatus::Done;
-      digest = fnv1a64_hex(canonical({{"outputs", res.outputs}, {"files", files}}));
-    } catch (const CancelledError& e) {
-      res.status = TaskStatus::Cancelled;
-      res.error = e.what();
-    } catch (const std::exception& e) {
-      res.status = TaskStatus::Failed;
-      res.error = e.what();
-    } catch (...) {
-      res.status = TaskStatus::Failed;
-      res.error = "unknown exception";
+  struct Held {
+    detail::Claim claim;
+    bool waited = false;
+  };
+
+  bool reuse(const fs::path& stamp_path, TaskResult& res, std::string& digest, json& files) const {
+    const auto st = read_json(stamp_path);
+    if (!st || !reusable(*st, res.input_hash, o_.out_dir)) return false;
+    const std::string hash = res.input_hash;
+    result_from_json(*st, res, digest, files);
+    res.status = TaskStatus::Reused;
+    res.input_hash = hash;
+    return true;
+  }
+
+  // The claim on the task's stamp, waiting while another process holds it; nullopt if cancelled meanwhile.
+  std::optional<Held> wait_for_claim(const std::string& id, const fs::path& stamp_path) {
+    fs::path lock = stamp_path;
+    lock.replace_extension(".lock");
+    bool waited = false;
+    for (;;) {
+      auto c = detail::Claim::try_acquire(lock, placement(o_));
+      if (c.state() == detail::Claim::State::Unsupported) {
+        bool first = false;
+        {
+          std::lock_guard lk(mu_);
+          first = !warned_unsupported_;
+          warned_unsupported_ = true;
+        }
+        if (first)
+          sink_.warning(id, c.error() +
+                                ": tasks are not claimed, so two processes on this OUT could run "
+                                "the same task at once");
+        return Held{std::move(c), waited};
+      }
+      if (c.state() == detail::Claim::State::Held) return Held{std::move(c), waited};
+      if (!waited)
+        sink_.warning(id, "claimed by " + c.holder() + ": waiting for it to finish, then reusing its result");
+      waited = true;
+      if (o_.cancel && o_.cancel->load()) return std::nullopt;
+      std::this_thread::sleep_for(std::chrono::duration<double>(o_.claim_poll_s));
     }
+  }
+
+  void run(std::size_t i, int threads, TaskResult& res, const std::map<std::string, json>& dep_out,
+           const DepStates& dep_state, std::string& digest, json& files) {
+    const Task& t = g_.task(i);
+    sink_.task_started(t.id, t.kind);
+    TaskCall call;
+    call.id = t.id;
+    call.input_hash = res.input_hash;
+    call.threads = threads;
+    for (const auto& [id, out] : dep_out) call.upstream[id] = out;
+    for (const auto& [id, st] : dep_state) call.dep_states[id] = {to_string(st.first), st.second};
+    std::optional<json> remote;
+    try {
+      remote = ex_.run_elsewhere(g_, call);
+    } catch (const std::exception& e) {
+      remote = json{{"status", "failed"}, {"error", e.what()}, {"start", utc_now()}, {"end", utc_now()}};
+    }
+    if (!remote) {
+      run_body(g_, i, o_, sink_, threads, dep_out, dep_state, res, digest, files);
+      return;
+    }
+    result_from_json(*remote, res, digest, files);
+    if (res.status == TaskStatus::Reused) res.status = TaskStatus::Done;
     if (res.status != TaskStatus::Done) res.outputs = json::object();
-    res.end = utc_now();
-    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   void write_manifest_locked() {
@@ -217,6 +318,7 @@ class GraphRun {
   }
 
   const TaskGraph& g_;
+  Executor& ex_;
   const RunOptions& o_;
   NullSink null_;
   ProgressSink& sink_;
@@ -224,6 +326,7 @@ class GraphRun {
   std::vector<TaskResult> results_;
   std::vector<std::string> digests_;
   json manifest_tasks_ = json::object();
+  bool warned_unsupported_ = false;
 };
 
 }  // namespace
@@ -232,9 +335,53 @@ RunSummary run_graph(const TaskGraph& graph, Executor& executor, const RunOption
   graph.topological_order();  // validates deps and cycles before anything runs
   fs::create_directories(options.out_dir);
   const auto t0 = std::chrono::steady_clock::now();
-  GraphRun run(graph, options);
+  GraphRun run(graph, executor, options);
   executor.execute(graph, [&](std::size_t i, int threads) { run.attempt(i, threads); });
   return run.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+json run_call(const TaskGraph& graph, const TaskCall& call, const RunOptions& options) {
+  const std::size_t i = graph.index(call.id);
+  std::map<std::string, json> dep_out;
+  DepStates dep_state;
+  for (const std::string& d : graph.task(i).deps) {
+    dep_out[d] = call.upstream.value(d, json::object());
+    const json st = call.dep_states.value(d, json::array({"done", ""}));
+    dep_state[d] = {parse_task_status(st.at(0).get<std::string>()), st.at(1).get<std::string>()};
+  }
+  NullSink none;
+  ProgressSink& sink = options.progress ? *options.progress : none;
+  TaskResult res;
+  res.id = call.id;
+  res.kind = graph.task(i).kind;
+  res.input_hash = call.input_hash;
+  std::string digest;
+  json files = json::object();
+  fs::create_directories(options.out_dir / ".tasks");
+  run_body(graph, i, options, sink, call.threads, dep_out, dep_state, res, digest, files);
+  const json entry = result_json(res, digest, files);
+  // Stamped here too, so a finished task survives the loss of the process that asked for it.
+  if (res.status == TaskStatus::Done)
+    write_text_atomic(options.out_dir / ".tasks" / stamp_name(call.id), entry.dump(1));
+  return entry;
+}
+
+json TaskCall::to_json() const {
+  return {{"id", id},
+          {"input_hash", input_hash},
+          {"threads", threads},
+          {"upstream", upstream},
+          {"dep_states", dep_states}};
+}
+
+TaskCall TaskCall::from_json(const json& j) {
+  TaskCall c;
+  c.id = j.at("id").get<std::string>();
+  c.input_hash = j.at("input_hash").get<std::string>();
+  c.threads = j.value("threads", 1);
+  c.upstream = j.value("upstream", json::object());
+  c.dep_states = j.value("dep_states", json::object());
+  return c;
 }
 
 // --------------------------------------------------------------------------------------- LocalExecutor

@@ -40,24 +40,30 @@
 //   task that throws CancelledError is recorded "cancelled" and is rerun next time (resuming from whatever
 //   it saved, e.g. a checkpoint: ctx.input_hash() lets it check that a checkpoint belongs to these inputs).
 // - Manifest: OUT/<manifest_name> (JSON) holds every task with kind, input hash, status, start and end
-//   (UTC ISO 8601), seconds, error, outputs, threads, plus RunOptions::meta (versions, study). It is
+//   (UTC ISO 8601), seconds, error, outputs, threads, ran_on (host, pid; rank or shard), plus
+//   RunOptions::meta (versions, study). It is
 //   rewritten atomically after every task finishes, so a kill -9 loses only the tasks in flight.
 //
-// Executors and other machines (issue item 5). An Executor only decides *where and when* each task's
-// attempt runs, respecting dependencies; hashing, reuse, manifest and failure propagation live in
-// run_graph() and are shared by every executor. LocalExecutor uses a oneTBB flow graph (one continue_node
-// per task; heavy tasks pass through a token buffer so at most `heavy_slots` run at once, each with
-// `heavy_threads` threads in its own task_arena). To hand cases to other machines without changing the
-// stages, write an executor that, for tasks with `heavy = true`, sends the task id to a worker instead of
-// calling attempt() locally:
-//   - MPI: every rank builds the same TaskGraph from the same study file (task ids and input hashes are
-//     deterministic). Rank 0 runs run_graph() with an MpiExecutor whose execute(), for a heavy task, sends
-//     its id to an idle rank and waits; that rank runs run_graph(graph.select(id), LocalExecutor, options)
-//     on the shared OUT folder (a cluster file system: its upstream is reused from the stamps, the case
-//     runs and writes its stamp); then rank 0 calls attempt(i), which finds the stamp with the same input
-//     hash and records the task as reused. Light tasks run on rank 0 as now.
-//   - Job arrays: element k runs `slosh study --only <heavy task k>` into the shared OUT; a final ordinary
-//     run reuses every finished task through its stamp. No stage code changes in either case.
+// - Claims: before a task runs, its stamp is claimed with an exclusive lock on OUT/.tasks/<id>.lock (an
+//   open-file-description fcntl lock, released by the kernel when its holder dies, kill -9 included; NFS
+//   v4 honours it across machines). A process that finds the claim held waits for it, then reuses the
+//   stamp the holder wrote (or runs the task itself if the holder failed or died). So two processes on the
+//   same OUT (job-array shards started twice, an MPI run beside a local one) never run one task at once.
+//
+// Executors and other machines. An Executor only decides *where and when* each task's attempt runs,
+// respecting dependencies; hashing, reuse, claims, manifest and failure propagation live in run_graph() and
+// are shared by every executor. LocalExecutor uses a oneTBB flow graph (one continue_node per task; heavy
+// tasks pass through a token buffer so at most `heavy_slots` run at once, each with `heavy_threads` threads
+// in its own task_arena). An executor that runs a task's body in another process overrides run_elsewhere():
+// run_graph() hands it a TaskCall (the task id, its input hash and its dependencies' outputs), the other
+// process, which built the same graph, runs run_call() on the shared OUT and returns the task's entry,
+// which run_graph() records as if the task had run here (with the host, pid and rank it ran on).
+//   - MPI (mpi.hpp, `mpirun -n N slosh study`): every rank builds the same graph from the same study file;
+//     rank 0 runs run_graph() with an MpiExecutor that runs light tasks itself and sends each heavy task's
+//     call to an idle rank; the others run mpi_worker().
+//   - Job arrays (`slosh study --shard K/N`): element K runs the K-th of N cost-balanced shares of the heavy
+//     tasks (balance_shares()) into the shared OUT; a final ordinary run reuses every finished task through
+//     its stamp. No stage code changes in either case.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -66,6 +72,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,6 +101,8 @@ class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
   virtual void task_started(const std::string& /*id*/, const std::string& /*kind*/) {}
+  /// The task was handed to another process ({"rank", "host", "pid", "threads"}; MpiExecutor).
+  virtual void task_placed(const std::string& /*id*/, const json& /*where*/) {}
   /// `done` of `total` in `unit` (e.g. simulated seconds); called as often as the task likes.
   virtual void task_progress(const std::string& /*id*/, double /*done*/, double /*total*/,
                              const std::string& /*unit*/) {}
@@ -105,6 +114,16 @@ class ProgressSink {
 
 class TaskGraph;
 struct RunOptions;
+
+/// A task's run as handed to another process that built the same graph: what its Context needs.
+struct TaskCall {
+  std::string id, input_hash;
+  int threads = 1;
+  json upstream = json::object();    ///< dependency id -> its outputs (empty if it did not succeed)
+  json dep_states = json::object();  ///< dependency id -> [status, error]
+  json to_json() const;
+  static TaskCall from_json(const json& j);
+};
 
 /// What a running task sees: its folder, its dependencies' outputs, its thread budget, cancellation.
 class Context {
@@ -171,6 +190,11 @@ class TaskGraph {
   const std::vector<std::size_t>& dep_indices(std::size_t i) const;
   /// The subgraph of tasks whose id matches `pattern` (glob: * and ?) plus everything they depend on.
   TaskGraph select(const std::string& pattern) const;
+  /// The subgraph of the tasks `ids` (each must exist) plus everything they depend on.
+  TaskGraph select_ids(const std::vector<std::string>& ids) const;
+  /// FNV-1a of every task's id, kind, version, flags, deps and inputs: equal graphs built by other
+  /// processes (MPI ranks) have equal fingerprints.
+  std::string fingerprint() const;
 
  private:
   std::vector<Task> tasks_;
@@ -187,6 +211,11 @@ class Executor {
   /// the task (attempt passes it to the Context).
   virtual void execute(const TaskGraph& graph,
                        const std::function<void(std::size_t i, int threads)>& attempt) = 0;
+  /// Called by run_graph() inside attempt() for a task that must run (not reused, claimed): the entry
+  /// (run_call()'s result) of running it in another process, or nullopt to run it in this one.
+  virtual std::optional<json> run_elsewhere(const TaskGraph& /*graph*/, const TaskCall& /*call*/) {
+    return std::nullopt;
+  }
 };
 
 struct LocalExecutorOptions {
@@ -213,6 +242,8 @@ struct RunOptions {
   std::atomic<bool>* cancel = nullptr;  ///< set to stop (SIGINT); tasks may pass it on (the solver)
   ProgressSink* progress = nullptr;     ///< null: silent
   json meta = json::object();           ///< stored in the manifest ("versions", "study", ...)
+  json ran_on = json::object();         ///< added to each task run here (e.g. {"rank": 0}, {"shard": "1/4"})
+  double claim_poll_s = 1.0;            ///< how often a task claimed by another process is checked
 };
 
 struct TaskResult {
@@ -223,6 +254,7 @@ struct TaskResult {
   std::string start, end;  ///< UTC ISO 8601 (empty if not run)
   double seconds = 0.0;
   int threads = 0;
+  json ran_on = json::object();  ///< where it ran: {"host", "pid"} plus RunOptions::ran_on ("rank", "shard")
 };
 
 struct RunSummary {
@@ -235,6 +267,18 @@ struct RunSummary {
 
 /// Runs the graph: hashes, reuses, executes, writes the manifest. Never throws for a task's failure.
 RunSummary run_graph(const TaskGraph& graph, Executor& executor, const RunOptions& options);
+
+/// Runs the body of call.id here, on call.threads threads, in options.out_dir (the other side of
+/// Executor::run_elsewhere): returns the task's manifest entry (status done, failed or cancelled, outputs,
+/// files, times, ran_on) and writes its stamp when done. Never throws for the task's failure.
+json run_call(const TaskGraph& graph, const TaskCall& call, const RunOptions& options);
+
+/// Estimated work of each heavy task (task id -> cost in any one unit, e.g. particle-steps).
+using WorkEstimate = std::map<std::string, double>;
+/// Splits `work` into n shares of near-equal total cost, deterministically: longest first, each to the
+/// share with the least cost so far (LPT; Graham 1969: at most 4/3 of the best makespan); ties by id and by
+/// share index. Each share lists its ids longest first.
+std::vector<std::vector<std::string>> balance_shares(const WorkEstimate& work, int n);
 
 /// FNV-1a 64-bit hash of bytes, as 16 lower-case hex digits (stable across machines and runs).
 std::string fnv1a64_hex(const std::string& bytes);
