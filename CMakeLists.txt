@@ -27,6 +27,31 @@ find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# MPI (Open MPI from Debian: libopenmpi-dev) for `mpirun -n N slosh study`; optional. SLOSH_MPI: AUTO (the
+# default) builds it when MPI is found, re-checked on every configure; ON requires it; OFF leaves it out.
+set(SLOSH_MPI AUTO CACHE STRING "Build the MPI executor (mpirun -n N slosh study): AUTO | ON | OFF")
+set_property(CACHE SLOSH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(SLOSH_WITH_MPI OFF)
+if(SLOSH_MPI)  # AUTO or a true value
+  set(MPI_CXX_SKIP_MPICXX ON)  # only the C API is used
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(SLOSH_WITH_MPI ON)
+  elseif(NOT SLOSH_MPI STREQUAL "AUTO")
+    message(FATAL_ERROR "SLOSH_MPI=ON but no MPI was found (install libopenmpi-dev)")
+  endif()
+endif()
+if(SLOSH_WITH_MPI)
+  message(STATUS "slosh: MPI executor ON (MPI ${MPI_CXX_VERSION}, ${MPIEXEC_EXECUTABLE})")
+else()
+  if(SLOSH_MPI)
+    set(SLOSH_MPI_WHY "no MPI found: install libopenmpi-dev")
+  else()
+    set(SLOSH_MPI_WHY "SLOSH_MPI=${SLOSH_MPI}")
+  endif()
+  message(STATUS "slosh: MPI executor OFF (${SLOSH_MPI_WHY}): `mpirun slosh study` is refused with a message; "
+                 "`slosh study --shard K/N` job arrays still work")
+endif()
 
 add_subdirectory(common)
 add_subdirectory(spectra)

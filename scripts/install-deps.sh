@@ -6,6 +6,7 @@ PACKAGES=(
   libtbb-dev libeigen3-dev libfftw3-dev libgsl-dev
   libcli11-dev libfmt-dev doctest-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox
+  libopenmpi-dev openmpi-bin
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -1,9 +1,11 @@
 #pragma once
-// Internal: the terminal progress printer of `slosh study` (one line per running task, throttled).
+// Internal: the terminal progress printer of `slosh study` (one line per running task, throttled, with
+// the rank it runs on and the ETA of all the heavy work).
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include "slosh/pipeline/dag.hpp"
@@ -14,23 +16,39 @@ class TerminalProgress final : public ProgressSink {
  public:
   TerminalProgress(bool quiet, double interval_s, std::FILE* out = stderr)
       : quiet_(quiet), interval_(interval_s), out_(out) {}
+  /// The heavy work of this run and how many heavy tasks run at once (ranks, or local slots), for the
+  /// ETA over all of it; `seconds_per_unit` is the built-in speed until tasks of this run measure it.
+  void set_plan(WorkEstimate work, int slots, double seconds_per_unit);
+  /// Heavy tasks go to other processes: their "start" line is printed when they are placed.
+  void set_remote(bool remote) { remote_ = remote; }
   void task_started(const std::string& id, const std::string& kind) override;
+  void task_placed(const std::string& id, const json& where) override;
   void task_progress(const std::string& id, double done, double total, const std::string& unit) override;
   void task_finished(const std::string& id, TaskStatus status, double seconds,
                      const std::string& error) override;
   void warning(const std::string& id, const std::string& message) override;
 
  private:
+  using Clock = std::chrono::steady_clock;
   struct Running {
-    std::chrono::steady_clock::time_point start, last_print;
-    double first_done = -1;
-    std::chrono::steady_clock::time_point first_time;
+    Clock::time_point start, last_print;
+    double first_done = -1, done = 0, total = 0;
+    Clock::time_point first_time;
+    std::string where;  ///< "rank 2 @ node7" ("" = here)
   };
+  double task_eta(const Running& r, Clock::time_point now) const;  // s, -1 if unknown
+  double overall_eta(Clock::time_point now) const;                 // s, -1 if unknown
+
   bool quiet_;
   double interval_;
   std::FILE* out_;
+  bool remote_ = false;
   std::mutex mu_;
   std::map<std::string, Running> running_;
+  WorkEstimate work_;
+  std::set<std::string> finished_;
+  int slots_ = 1;
+  double seed_spu_ = 0, measured_s_ = 0, measured_units_ = 0;
 };
 
 /// "1h 02m", "4m 12s", "12s".

@@ -1,4 +1,5 @@
-// run_study(): parse, plan (graph, warnings, ETA), run on the LocalExecutor, summarise.
+// run_study(): parse, plan (graph, warnings, ETA), run on the LocalExecutor (or over MPI ranks, or one
+// --shard of a job array), summarise.
 #include <unistd.h>
 
 #include <cmath>
@@ -6,9 +7,11 @@
 
 #include <fmt/format.h>
 
+#include "distribute.hpp"
 #include "progress.hpp"
 #include "slosh/common/error.hpp"
 #include "slosh/common/io.hpp"
+#include "slosh/pipeline/mpi.hpp"
 #include "slosh/pipeline/pipeline.hpp"
 #include "stages.hpp"
 
@@ -121,20 +124,85 @@ void print_summary(const RunSummary& s, const fs::path& out, bool quiet) {
   std::fprintf(stderr, "  report: %s\n", (out / "report.html").string().c_str());
 }
 
+/// The study, its graph (after --only and --shard) and this process's threads: what every MPI rank builds.
+struct Prepared {
+  fs::path file;
+  Study st;
+  int threads = 1;
+  TaskGraph g;
+  detail::Shard shard;
+  WorkEstimate work;  ///< of the heavy tasks in g
+  bool empty_shard = false;
+};
+
+Prepared prepare(const StudyRunOptions& o) {
+  Prepared p;
+  p.file = o.study_file.empty() ? bundled_study(o.argv0) : o.study_file;
+  p.st = parse_study(p.file, {.preset = o.preset, .overrides = o.overrides});
+  p.threads = detail::default_threads(o.threads, o.mpi ? o.mpi->ranks_on_host() : 1);
+  const fs::path verify = o.verify_json.empty() ? o.out_dir / "verify.json" : o.verify_json;
+  p.g = build_study_graph(p.st, o.records_dirs, verify, p.threads);
+  if (!o.only.empty()) {
+    p.g = p.g.select(o.only);
+    if (p.g.size() == 0) throw InputError(fmt::format("--only '{}' matches no task", o.only));
+  }
+  const bool worker = o.mpi && o.mpi->rank() != 0;
+  if (!worker) p.work = detail::heavy_work(p.st, p.g);
+  if (!o.shard.empty()) {
+    p.shard = detail::parse_shard(o.shard);
+    const auto ids = detail::shard_tasks(p.work, p.shard);
+    p.empty_shard = ids.empty();
+    p.g = p.g.select_ids(ids);
+    WorkEstimate mine;
+    for (const auto& id : ids) mine[id] = p.work.at(id);
+    p.work = mine;
+  }
+  return p;
+}
+
+RunOptions run_options(const StudyRunOptions& o, const Prepared& p, ProgressSink& progress) {
+  RunOptions ro;
+  ro.out_dir = o.out_dir;
+  ro.force = o.force;
+  ro.cancel = o.cancel;
+  ro.progress = &progress;
+  ro.ran_on = detail::shard_ran_on(p.shard);
+  if (p.shard.n > 0) ro.manifest_name = detail::shard_manifest(p.shard);
+  ro.meta = {{"study", p.file.string()},
+             {"preset", p.st.preset},
+             {"overrides", o.overrides},
+             {"records_dirs", json::array()},
+             {"threads", p.threads},
+             {"versions", {{"slosh", SLOSH_VERSION}, {"manifest", 1}}},
+             {"settings", p.st.settings_json()}};
+  for (const auto& d : o.records_dirs) ro.meta["records_dirs"].push_back(d.string());
+  if (p.shard.n > 0) ro.meta["shard"] = p.shard.label();
+  return ro;
+}
+
 }  // namespace
 
 int run_study(const StudyRunOptions& o) {
-  const fs::path file = o.study_file.empty() ? bundled_study(o.argv0) : o.study_file;
-  const Study st = parse_study(file, {.preset = o.preset, .overrides = o.overrides});
-  const int threads =
-      o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int slots = std::min(st.solver.concurrent_cases, threads);
-  const fs::path verify = o.verify_json.empty() ? o.out_dir / "verify.json" : o.verify_json;
-  TaskGraph g = build_study_graph(st, o.records_dirs, verify, threads);
-  if (!o.only.empty()) {
-    g = g.select(o.only);
-    if (g.size() == 0) throw InputError(fmt::format("--only '{}' matches no task", o.only));
+  if (o.mpi && o.mpi->rank() != 0)
+    return detail::run_study_worker(o, [&](int& threads) {
+      Prepared p = prepare(o);
+      threads = p.threads;
+      return p.g;
+    });
+  Prepared p = prepare(o);
+  const Study& st = p.st;
+  const int threads = p.threads;
+  TaskGraph& g = p.g;
+  if (o.plan_shares > 0) {
+    detail::print_shares(p.work, o.plan_shares, threads, kParticleStepsPerSecondPerThread, stdout);
+    return 0;
   }
+  if (p.empty_shard) {
+    std::fprintf(stderr, "slosh study: shard %s has no heavy task (fewer tasks than shards): nothing to do\n",
+                 p.shard.label().c_str());
+    return 0;
+  }
+  const int slots = std::min(st.solver.concurrent_cases, threads);
   // Fallbacks are announced before anything runs (and again, in the tables and the report).
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g.task(i).kind == "motion" && g.task(i).inputs.value("fallback", false))
@@ -142,27 +210,24 @@ int run_study(const StudyRunOptions& o) {
                    "slosh: WARNING: %s: record file not found; using its SYNTHETIC FALLBACK (marked in the "
                    "manifest, tables and report). Give --records DIR to use the real record.\n",
                    g.task(i).id.c_str());
-  if (!o.quiet || o.dry_run) print_plan(st, g, threads, threads / slots, o.out_dir / "manifest.json");
+  if ((!o.quiet || o.dry_run) && !o.mpi)  // under MPI, rank 0 prints its estimate once the ranks report
+    print_plan(st, g, threads, threads / slots, o.out_dir / "manifest.json");
   if (o.dry_run) {
     for (std::size_t i : g.topological_order()) std::printf("%s\n", g.task(i).id.c_str());
     return 0;
   }
   detail::TerminalProgress progress(o.quiet, ::isatty(2) ? 5.0 : 30.0);
-  LocalExecutor ex({.threads = threads, .heavy_slots = slots, .heavy_threads = std::max(1, threads / slots)});
-  RunOptions ro;
-  ro.out_dir = o.out_dir;
-  ro.force = o.force;
-  ro.cancel = o.cancel;
-  ro.progress = &progress;
-  ro.meta = {{"study", file.string()},
-             {"preset", st.preset},
-             {"overrides", o.overrides},
-             {"records_dirs", json::array()},
-             {"threads", threads},
-             {"versions", {{"slosh", SLOSH_VERSION}, {"manifest", 1}}},
-             {"settings", st.settings_json()}};
-  for (const auto& d : o.records_dirs) ro.meta["records_dirs"].push_back(d.string());
-  const RunSummary s = run_graph(g, ex, ro);
+  RunOptions ro = run_options(o, p, progress);
+  const double per_task_spu = 1.0 / (kParticleStepsPerSecondPerThread * std::max(1, threads / slots));
+  RunSummary s;
+  if (o.mpi) {
+    s = detail::run_study_rank0(o, g, p.work, threads, ro, progress, kParticleStepsPerSecondPerThread);
+  } else {
+    progress.set_plan(p.work, slots, per_task_spu);
+    LocalExecutor ex(
+        {.threads = threads, .heavy_slots = slots, .heavy_threads = std::max(1, threads / slots)});
+    s = run_graph(g, ex, ro);
+  }
   print_summary(s, o.out_dir, o.quiet);
   if (o.cancel && o.cancel->load()) return 130;
   return s.ok() ? 0 : 1;

@@ -327,4 +327,31 @@ json sph_plan(const Study& st) {
   return out;
 }
 
+WorkEstimate heavy_work(const Study& st, const TaskGraph& g) {
+  // Particle-steps: (liquid + wall particles) x duration / (CFL h / c0), as in sph_plan(). The window of a
+  // whole-record run is not known before the motions are processed: 20 s stands in for every case, so the
+  // estimate (and a --shard assignment built on it) depends on the study alone.
+  auto steps = [](const solver::SimulationConfig& c, double duration) {
+    const auto n = solver::count_particles(c);
+    return static_cast<double>(n.fluid + n.boundary) * duration /
+           (c.cfl * c.smoothing_length() / c.sound_speed());
+  };
+  WorkEstimate w;
+  const double window = st.solver.window > 0 ? st.solver.window : 20.0;
+  for (const auto& k : study_cases(st))
+    if (g.contains("sph/" + k.id()))
+      w["sph/" + k.id()] = steps(base_config(st.tank(k.tank).tank, k.fill, st.solver), window);
+  std::vector<double> fills = st.period_fills;  // the damping check runs at a case fill
+  fills.insert(fills.end(), st.case_fills.begin(), st.case_fills.end());
+  for (const auto& t : st.tanks)
+    for (double f : fills) {
+      const std::string id = "freedecay/" + t.name + "-" + fill_percent(t.tank, f);
+      if (!g.contains(id) || w.count(id)) continue;
+      auto c = base_config(t.tank, f, st.solver);
+      c.initial_tilt = st.periods.free_decay_amplitude;
+      w[id] = steps(c, st.periods.free_decay_duration);
+    }
+  return w;
+}
+
 }  // namespace slosh::pipeline::detail

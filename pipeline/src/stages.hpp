@@ -42,6 +42,9 @@ void add_report_task(TaskGraph& g, const StageEnv& env);
 
 /// Per case: particle counts and a time-step estimate (for the ETA printed before a run).
 json sph_plan(const Study& st);
+/// Estimated particle-steps of the heavy tasks of `g` (sph/CASE, freedecay/TANK-FILL), from the study
+/// alone (for --plan, --shard and the ETA over ranks).
+WorkEstimate heavy_work(const Study& st, const TaskGraph& g);
 
 /// A numeric CSV with '#' comment lines and one header row; columns by name.
 struct Csv {

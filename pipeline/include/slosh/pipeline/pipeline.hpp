@@ -1,6 +1,7 @@
 #pragma once
 // `slosh study`: a study file -> a TaskGraph of stages (motions, spectra, periods, analytic, SPH,
-// comparisons, tables, plots, report) -> run on the LocalExecutor -> OUT/ (design README section 4).
+// comparisons, tables, plots, report) -> run on the LocalExecutor, or over MPI ranks (mpi.hpp), or as one
+// share of a job array (--shard) -> OUT/ (design README section 4).
 //
 // Example:
 //   slosh::pipeline::StudyRunOptions o;
@@ -17,6 +18,8 @@
 
 namespace slosh::pipeline {
 
+class MpiSession;
+
 struct StudyRunOptions {
   std::filesystem::path study_file;  ///< "" = the bundled data/studies/paper.toml
   std::string preset = "quick";
@@ -31,6 +34,10 @@ struct StudyRunOptions {
   std::filesystem::path verify_json;    ///< "" = OUT/verify.json when present
   std::atomic<bool>* cancel = nullptr;  ///< set by the CLI's SIGINT handler
   std::string argv0;                    ///< to find the bundled study relative to the executable
+  std::string shard;              ///< --shard K/N: only the K-th (from 0) of N shares of the heavy tasks
+  int plan_shares = 0;            ///< --plan N: print the N shares and stop
+  double rank_timeout_s = 120.0;  ///< MPI: a rank silent this long is lost (its task fails)
+  MpiSession* mpi = nullptr;      ///< set when launched as one of several MPI ranks (mpi.hpp)
 };
 
 /// The bundled study: the source tree's data/studies/paper.toml (compiled-in path), else relative to the
