@@ -9,16 +9,16 @@ target_include_directories(slosh_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/su
 target_compile_definitions(slosh_test_main PUBLIC SLOSH_DEFAULT_SHARED_DIR="${SLOSH_SHARED_DIR}"
                                                   SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# slosh_add_test(NAME SOURCES a.cpp b.cpp LIBS slosh::x LABEL unit|validation)
+# slosh_add_test(NAME SOURCES a.cpp b.cpp LIBS slosh::x LABEL unit|validation [PROPERTIES ctest props...])
 function(slosh_add_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   if(NOT T_LABEL)
     set(T_LABEL unit)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE slosh_test_main ${T_LIBS} slosh::warnings)
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${T_LABEL} SKIP_RETURN_CODE 77
-                         ADD_LABELS 0)
+                         ${T_PROPERTIES} ADD_LABELS 0)
 endfunction()
 
 add_subdirectory(common)

@@ -6,3 +6,23 @@ slosh_add_test(test_pipeline_study SOURCES test_study.cpp LIBS slosh::pipeline L
 slosh_add_test(test_pipeline_study_run SOURCES test_study_run.cpp LIBS nlohmann_json::nlohmann_json LABEL validation)
 target_compile_definitions(test_pipeline_study_run PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>")
 add_dependencies(test_pipeline_study_run slosh)
+
+# `slosh study` under mpirun and as job-array shards, against a local run of the same study (loopback; a few
+# minutes on 2 cores). The fixture writes the local reference tables once per ctest run.
+set(SLOSH_DIST_REF ${CMAKE_CURRENT_BINARY_DIR}/distributed-reference)
+set(SLOSH_DIST_THREE ${CMAKE_CURRENT_SOURCE_DIR}/data/three-cases.toml)
+add_test(NAME distributed_reference
+         COMMAND sh -c "rm -rf '${SLOSH_DIST_REF}' && '$<TARGET_FILE:slosh>' study --preset smoke --quiet --threads 2 --out '${SLOSH_DIST_REF}/smoke' && '$<TARGET_FILE:slosh>' study '${SLOSH_DIST_THREE}' --preset tests --quiet --threads 2 --out '${SLOSH_DIST_REF}/three'")
+set_tests_properties(distributed_reference PROPERTIES FIXTURES_SETUP distributed_reference LABELS validation)
+if(SLOSH_WITH_MPI)
+  set(SLOSH_DIST_MPI 1)
+else()
+  set(SLOSH_DIST_MPI 0)
+endif()
+slosh_add_test(test_pipeline_distributed SOURCES test_distributed.cpp LIBS nlohmann_json::nlohmann_json
+               LABEL validation PROPERTIES FIXTURES_REQUIRED distributed_reference)
+target_compile_definitions(
+  test_pipeline_distributed PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>" SLOSH_TEST_REF="${SLOSH_DIST_REF}"
+                                    SLOSH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                    SLOSH_TEST_WITH_MPI=${SLOSH_DIST_MPI} SLOSH_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(test_pipeline_distributed slosh)
