@@ -56,8 +56,8 @@ void add_pipeline_commands(CLI::App& app) {
                   "Run only tasks whose id matches (glob, or a substring) and their upstream");
   cmd->add_option(
       "--threads,-j", opt->threads,
-      "Threads in total (default: all cores; under mpirun, per rank: its host's cores / its ranks "
-      "there)");
+      "Threads in total (default: all cores; under mpirun, per rank: its host's cores / the SPH ranks "
+      "there, rank 0 not counted)");
   cmd->add_option("--shard", opt->shard,
                   "Run only share K of N (K = 0..N-1, e.g. $SLURM_ARRAY_TASK_ID/N) of the heavy tasks, "
                   "cost-balanced; a final plain run on the same --out reuses them and writes the tables");

@@ -67,6 +67,14 @@ int default_threads(int requested, int ranks_on_host) {
 
 std::string shard_manifest(const Shard& s) { return fmt::format("manifest-shard-{}-of-{}.json", s.k, s.n); }
 
+void print_shard_note(const Shard& s, const RunSummary& summary) {
+  std::fprintf(stderr,
+               "slosh study: shard %s: %zu of %zu tasks done or reused; once every shard has run, a plain "
+               "`slosh study` on this --out reuses them and writes the tables and the report\n",
+               s.label().c_str(), summary.count(TaskStatus::Done) + summary.count(TaskStatus::Reused),
+               summary.tasks.size());
+}
+
 json shard_ran_on(const Shard& s) {
   json j = json::object();
   if (s.n > 0) j["shard"] = s.label();
@@ -151,7 +159,7 @@ RunSummary run_study_rank0(const StudyRunOptions& o, const TaskGraph& g, const W
         {{"rank", r.rank}, {"host", r.host}, {"pid", r.pid}, {"threads", r.threads}});
     if (r.rank > 0) worker_threads += r.threads;
   }
-  progress.set_remote(true);
+  progress.set_remote(true, 10.0);  // rank 0's stderr is mpirun's pipe: not a terminal even when shown on one
   const int workers = static_cast<int>(ranks.size()) - 1;
   const double spu = 1.0 / (speed * std::max(1, worker_threads / std::max(1, workers)));
   progress.set_plan(work, workers, spu);

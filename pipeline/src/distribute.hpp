@@ -32,6 +32,9 @@ int default_threads(int requested, int ranks_on_host);
 /// The manifest of a shard run ("manifest-shard-K-of-N.json": shards running at once never share one).
 std::string shard_manifest(const Shard& s);
 
+/// After a shard run: what it did and that the merge run writes the tables and report.
+void print_shard_note(const Shard& s, const RunSummary& summary);
+
 /// Where this process runs, beyond host and pid: the shard and the Slurm job element, if any.
 json shard_ran_on(const Shard& s);
 

@@ -80,7 +80,7 @@ double TerminalProgress::overall_eta(Clock::time_point now) const {
   for (const auto& [id, cost] : work_) {
     if (finished_.count(id)) continue;
     auto it = running_.find(id);
-    if (it == running_.end()) {
+    if (it == running_.end() || (remote_ && it->second.where.empty())) {  // not started, or queued for a rank
       pending.push_back(cost * spu);
       continue;
     }
@@ -107,6 +107,7 @@ void TerminalProgress::task_progress(const std::string& id, double done, double 
   const auto now = Clock::now();
   if (r.first_done < 0) r.first_done = done, r.first_time = now;
   r.done = done, r.total = total;
+  if (remote_) return print_ranks(now);
   if (std::chrono::duration<double>(now - r.last_print).count() < interval_) return;
   r.last_print = now;
   const std::string at = r.where.empty() ? "" : " [" + r.where + "]";
@@ -117,6 +118,28 @@ void TerminalProgress::task_progress(const std::string& id, double done, double 
                total > 0 ? 100 * done / total : 0.0,
                format_duration(std::chrono::duration<double>(now - r.start).count()).c_str(),
                format_duration(task_eta(r, now)).c_str(), eta_all.c_str());
+  std::fflush(out_);
+}
+
+void TerminalProgress::print_ranks(Clock::time_point now) {
+  // Heavy tasks on many ranks: one line for all of them, at most every interval.
+  if (std::chrono::duration<double>(now - last_ranks_).count() < interval_) return;
+  last_ranks_ = now;
+  std::string list;
+  int shown = 0, busy = 0;
+  for (const auto& [id, r] : running_) {
+    if (r.where.empty()) continue;
+    ++busy;
+    if (++shown > 4) continue;
+    list += fmt::format("{}{} {:.0f} % ({})", list.empty() ? "" : ", ", id,
+                        r.total > 0 ? 100 * r.done / r.total : 0.0, r.where.substr(0, r.where.find(" @ ")));
+  }
+  if (busy > 4) list += fmt::format(", +{} more", busy - 4);
+  std::size_t done = 0;
+  for (const auto& [id, c] : work_) done += finished_.count(id);
+  const double all = overall_eta(now);
+  std::fprintf(out_, "  ranks   %zu/%zu heavy tasks finished, %d running: %s; ETA of all heavy work %s\n",
+               done, work_.size(), busy, list.c_str(), format_duration(all).c_str());
   std::fflush(out_);
 }
 

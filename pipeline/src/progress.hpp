@@ -19,8 +19,12 @@ class TerminalProgress final : public ProgressSink {
   /// The heavy work of this run and how many heavy tasks run at once (ranks, or local slots), for the
   /// ETA over all of it; `seconds_per_unit` is the built-in speed until tasks of this run measure it.
   void set_plan(WorkEstimate work, int slots, double seconds_per_unit);
-  /// Heavy tasks go to other processes: their "start" line is printed when they are placed.
-  void set_remote(bool remote) { remote_ = remote; }
+  /// Heavy tasks go to other processes (ranks): their "start" line is printed when they are placed, and
+  /// instead of a line per running task, one line for all ranks every `interval_s`.
+  void set_remote(bool remote, double interval_s) {
+    remote_ = remote;
+    interval_ = interval_s;
+  }
   void task_started(const std::string& id, const std::string& kind) override;
   void task_placed(const std::string& id, const json& where) override;
   void task_progress(const std::string& id, double done, double total, const std::string& unit) override;
@@ -38,6 +42,7 @@ class TerminalProgress final : public ProgressSink {
   };
   double task_eta(const Running& r, Clock::time_point now) const;  // s, -1 if unknown
   double overall_eta(Clock::time_point now) const;                 // s, -1 if unknown
+  void print_ranks(Clock::time_point now);                         // with mu_ held
 
   bool quiet_;
   double interval_;
@@ -48,6 +53,7 @@ class TerminalProgress final : public ProgressSink {
   WorkEstimate work_;
   std::set<std::string> finished_;
   int slots_ = 1;
+  Clock::time_point last_ranks_ = Clock::now();
   double seed_spu_ = 0, measured_s_ = 0, measured_units_ = 0;
 };
 

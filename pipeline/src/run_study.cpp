@@ -111,7 +111,7 @@ void print_plan(const Study& st, const TaskGraph& g, int threads, int per_case, 
         measured > 0 ? "measured by the earlier SPH runs in this OUT" : "the built-in estimate");
 }
 
-void print_summary(const RunSummary& s, const fs::path& out, bool quiet) {
+void print_summary(const RunSummary& s, const fs::path& out, bool quiet, bool report) {
   std::size_t ran = s.count(TaskStatus::Done), reused = s.count(TaskStatus::Reused);
   std::fprintf(stderr,
                "slosh study: %zu tasks: %zu done, %zu reused, %zu failed, %zu skipped, %zu cancelled in %s\n",
@@ -121,7 +121,7 @@ void print_summary(const RunSummary& s, const fs::path& out, bool quiet) {
     if (t.status == TaskStatus::Failed ||
         (!quiet && t.status == TaskStatus::Cancelled && t.error.rfind("not started", 0) != 0))
       std::fprintf(stderr, "  %s %s: %s\n", to_string(t.status).c_str(), t.id.c_str(), t.error.c_str());
-  std::fprintf(stderr, "  report: %s\n", (out / "report.html").string().c_str());
+  if (report) std::fprintf(stderr, "  report: %s\n", (out / "report.html").string().c_str());
 }
 
 /// The study, its graph (after --only and --shard) and this process's threads: what every MPI rank builds.
@@ -139,7 +139,10 @@ Prepared prepare(const StudyRunOptions& o) {
   Prepared p;
   p.file = o.study_file.empty() ? bundled_study(o.argv0) : o.study_file;
   p.st = parse_study(p.file, {.preset = o.preset, .overrides = o.overrides});
-  p.threads = detail::default_threads(o.threads, o.mpi ? o.mpi->ranks_on_host() : 1);
+  // Under MPI: rank 0 (light tasks) shares its host's cores with every rank there; the SPH ranks share
+  // them among themselves.
+  const int sharing = !o.mpi ? 1 : o.mpi->rank() == 0 ? o.mpi->ranks_on_host() : o.mpi->workers_on_host();
+  p.threads = detail::default_threads(o.threads, sharing);
   const fs::path verify = o.verify_json.empty() ? o.out_dir / "verify.json" : o.verify_json;
   p.g = build_study_graph(p.st, o.records_dirs, verify, p.threads);
   if (!o.only.empty()) {
@@ -228,7 +231,8 @@ int run_study(const StudyRunOptions& o) {
         {.threads = threads, .heavy_slots = slots, .heavy_threads = std::max(1, threads / slots)});
     s = run_graph(g, ex, ro);
   }
-  print_summary(s, o.out_dir, o.quiet);
+  if (p.shard.n > 0) detail::print_shard_note(p.shard, s);
+  print_summary(s, o.out_dir, o.quiet, p.shard.n == 0);
   if (o.cancel && o.cancel->load()) return 130;
   return s.ok() ? 0 : 1;
 }

@@ -119,11 +119,11 @@ void MpiExecutor::State::assign() {
 }
 
 void MpiExecutor::State::lose(Worker& w, const std::string& why) {
-  w.alive = false;
   session.lost_a_rank();
   sink.warning(w.task.empty() ? "mpi" : w.task,
                where(w.info) + fmt::format(" (pid {}) lost: {}", w.info.pid, why));
   std::lock_guard lk(mu);
+  w.alive = false;  // read by run_elsewhere() under mu
   if (auto it = running.find(w.task); it != running.end()) {
     json e = failed_entry(
         fmt::format("{} (pid {}) was lost while running it ({}); rerun to resume it from its checkpoint",

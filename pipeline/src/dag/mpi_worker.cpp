@@ -8,6 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "claim.hpp"
 #include "mpi_wire.hpp"
 #include "slosh/pipeline/mpi.hpp"
@@ -34,7 +36,16 @@ MpiSession::MpiSession() {
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
   MPI_Comm_size(node, &local_size_);
+  // Is world rank 0 on this host? It runs light tasks only, so the SPH ranks here share the cores.
+  MPI_Group world_group, node_group;
+  MPI_Comm_group(MPI_COMM_WORLD, &world_group);
+  MPI_Comm_group(node, &node_group);
+  int zero = 0, in_node = MPI_UNDEFINED;
+  MPI_Group_translate_ranks(world_group, 1, &zero, node_group, &in_node);
+  MPI_Group_free(&world_group);
+  MPI_Group_free(&node_group);
   MPI_Comm_free(&node);
+  workers_on_host_ = std::max(1, local_size_ - (in_node != MPI_UNDEFINED ? 1 : 0));
   host_ = detail::this_process().at("host").get<std::string>();
   recovery_ = mpi_launch_from_environment().recovery;
 }
@@ -169,11 +180,14 @@ class WorkerLoop {
 
   void start_job(const TaskCall& call) {
     job_ = std::make_unique<Job>();
-    cancel_.store(false);
     sink_.reset();
     job_->thread = std::thread([this, call, j = job_.get()] {
-      tbb::task_arena arena(std::max(1, call.threads));
-      arena.execute([&] { j->entry = run_call(g_, call, ro_); });
+      try {
+        tbb::task_arena arena(std::max(1, call.threads));
+        arena.execute([&] { j->entry = run_call(g_, call, ro_); });
+      } catch (const std::exception& e) {  // not the task's failure (run_call records those): a bad call
+        j->entry = {{"status", "failed"}, {"error", fmt::format("rank {}: {}", s_.rank(), e.what())}};
+      }
       j->finished.store(true);
     });
   }

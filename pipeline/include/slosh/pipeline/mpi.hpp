@@ -47,6 +47,8 @@ class MpiSession {
   int size() const { return size_; }
   const std::string& host() const { return host_; }
   int ranks_on_host() const { return local_size_; }
+  /// Ranks on this host other than rank 0 (at least 1): they share its cores for the SPH runs.
+  int workers_on_host() const { return workers_on_host_; }
   bool recovery() const { return recovery_; }
   /// A peer died: skip MPI_Finalize.
   void lost_a_rank() { finalize_ = false; }
@@ -54,7 +56,7 @@ class MpiSession {
   void stop_workers();
 
  private:
-  int rank_ = 0, size_ = 1, local_size_ = 1;
+  int rank_ = 0, size_ = 1, local_size_ = 1, workers_on_host_ = 1;
   std::string host_;
   bool recovery_ = false, finalize_ = true, stopped_ = false;
 };
