@@ -2,6 +2,10 @@
 slosh_add_test(test_pipeline_dag SOURCES test_dag.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_dag_shared SOURCES test_dag_shared.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_study SOURCES test_study.cpp LIBS slosh::pipeline LABEL unit)
+# Internals of the distributed runs: the MpiExecutor's scheduler, the ETA over ranks, --shard parsing.
+slosh_add_test(test_pipeline_distribute SOURCES test_distribute.cpp LIBS slosh::pipeline LABEL unit)
+target_include_directories(test_pipeline_distribute PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src
+                                                            ${PROJECT_SOURCE_DIR}/pipeline/src/dag)
 # End-to-end `slosh study --preset smoke` (budget: a few minutes on 2 cores).
 slosh_add_test(test_pipeline_study_run SOURCES test_study_run.cpp LIBS nlohmann_json::nlohmann_json LABEL validation)
 target_compile_definitions(test_pipeline_study_run PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>")
@@ -13,14 +17,15 @@ set(SLOSH_DIST_REF ${CMAKE_CURRENT_BINARY_DIR}/distributed-reference)
 set(SLOSH_DIST_THREE ${CMAKE_CURRENT_SOURCE_DIR}/data/three-cases.toml)
 add_test(NAME distributed_reference
          COMMAND sh -c "rm -rf '${SLOSH_DIST_REF}' && '$<TARGET_FILE:slosh>' study --preset smoke --quiet --threads 2 --out '${SLOSH_DIST_REF}/smoke' && '$<TARGET_FILE:slosh>' study '${SLOSH_DIST_THREE}' --preset tests --quiet --threads 2 --out '${SLOSH_DIST_REF}/three'")
-set_tests_properties(distributed_reference PROPERTIES FIXTURES_SETUP distributed_reference LABELS validation)
+set_tests_properties(distributed_reference PROPERTIES FIXTURES_SETUP distributed_reference LABELS validation
+                                                       TIMEOUT 1200)
 if(SLOSH_WITH_MPI)
   set(SLOSH_DIST_MPI 1)
 else()
   set(SLOSH_DIST_MPI 0)
 endif()
 slosh_add_test(test_pipeline_distributed SOURCES test_distributed.cpp LIBS nlohmann_json::nlohmann_json
-               LABEL validation PROPERTIES FIXTURES_REQUIRED distributed_reference)
+               LABEL validation PROPERTIES FIXTURES_REQUIRED distributed_reference TIMEOUT 1200)
 target_compile_definitions(
   test_pipeline_distributed PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>" SLOSH_TEST_REF="${SLOSH_DIST_REF}"
                                     SLOSH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

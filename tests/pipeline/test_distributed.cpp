@@ -35,11 +35,12 @@ fs::path fresh(const std::string& name) {
 
 std::string slosh_cmd(const std::string& args) { return std::string("'") + SLOSH_BIN + "' " + args; }
 
-/// mpirun as CI runs it (as root: Open MPI refuses without these two variables).
+/// mpirun as CI runs it (as root: Open MPI refuses without these two variables), under `timeout` so that
+/// a hang fails the test instead of stalling CI (a guard, not a time assertion).
 std::string mpirun(const std::string& flags) {
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  return std::string("'") + SLOSH_TEST_MPIEXEC + "' --oversubscribe " + flags + " ";
+  return std::string("timeout 900 '") + SLOSH_TEST_MPIEXEC + "' --oversubscribe " + flags + " ";
 }
 
 /// Runs `cmd` through the shell with stdout and stderr into `log`; the exit status.
@@ -263,5 +264,25 @@ echo $id
   same_tables(out, kRef / "three");
   fs::remove_all(out);
   fs::remove_all(bin);
+  fs::remove(log);
+}
+
+TEST_CASE("--plan N prints N shares that hold every heavy task once; a bad --shard is a usage error") {
+  const fs::path log = fresh("plan").string() + ".log";
+  REQUIRE(sh(slosh_cmd("study --preset smoke --plan 3"), log) == 0);
+  const std::string plan = slosh::read_text_file(log);
+  INFO(plan);
+  CHECK(count(plan, "\nshard ") == 3);
+  for (const char* tank : {"rect", "circ"})
+    for (const char* fill : {"67", "95"})
+      for (const char* motion : {"northridge", "kobe", "ston", "banjaluka"}) {
+        const std::string id = fmt::format("sph/{}-{}-{}", tank, fill, motion);
+        CHECK_MESSAGE(count(plan, "  " + id + " ") == 1, id);
+      }
+  for (const char* bad : {"2/2", "1", "-1/3", "a/b", "0/0"}) {
+    INFO("--shard " << bad);
+    CHECK(sh(slosh_cmd(std::string("study --preset smoke --dry-run --shard ") + bad), log) == 2);
+    CHECK(slosh::read_text_file(log).find("--shard") != std::string::npos);
+  }
   fs::remove(log);
 }
