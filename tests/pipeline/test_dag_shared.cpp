@@ -224,7 +224,7 @@ TEST_CASE("balance_shares: longest first to the least loaded share, deterministi
   CHECK_THROWS_AS(balance_shares(w, 0), std::invalid_argument);
 }
 
-TEST_CASE("graph: select_ids keeps the tasks and their upstream; fingerprints tell graphs apart") {
+TEST_CASE("graph: select_ids keeps the tasks and their upstream, and fingerprints tell graphs apart") {
   auto build = [](int sleep) {
     TaskGraph g;
     g.add(logged("m1", {}, sleep));

@@ -267,7 +267,7 @@ echo $id
   fs::remove(log);
 }
 
-TEST_CASE("--plan N prints N shares that hold every heavy task once; a bad --shard is a usage error") {
+TEST_CASE("--plan N prints N shares that hold every heavy task once, and a bad --shard is a usage error") {
   const fs::path log = fresh("plan").string() + ".log";
   REQUIRE(sh(slosh_cmd("study --preset smoke --plan 3"), log) == 0);
   const std::string plan = slosh::read_text_file(log);
