@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -34,6 +35,14 @@ fs::path fresh(const std::string& name) {
 }
 
 std::string slosh_cmd(const std::string& args) { return std::string("'") + SLOSH_BIN + "' " + args; }
+
+/// Exits 77 (ctest: skipped) in a build without the MPI executor.
+void require_mpi() {
+  if (kMpi) return;
+  std::printf("SKIPPED: this build has no MPI executor (SLOSH_MPI off or no MPI found)\n");
+  std::fflush(stdout);
+  std::_Exit(77);
+}
 
 /// mpirun as CI runs it (as root: Open MPI refuses without these two variables), under `timeout` so that
 /// a hang fails the test instead of stalling CI (a guard, not a time assertion).
@@ -96,19 +105,20 @@ TEST_CASE("smoke study: two shards one after the other, then a plain run, give t
   INFO(slosh::read_text_file(log));
   REQUIRE(rc == 0);
   const json m = manifest(out);
-  std::set<std::string> shards;
+  std::set<json> shards;  // json, not strings: GCC 12 warns (wrongly) of a null deref in value<string>
   for (const auto& [id, t] : m["tasks"].items()) {
     if (id.rfind("sph/", 0) != 0) continue;
     CHECK_MESSAGE(t["status"] == "reused", id);  // the merge ran no SPH case
-    shards.insert(t["ran_on"].value("shard", ""));
+    shards.insert(t.at("ran_on").value("shard", json()));
   }
-  CHECK(shards == std::set<std::string>{"0/2", "1/2"});
+  CHECK(shards == std::set<json>{"0/2", "1/2"});
   same_tables(out, kRef / "smoke");
   fs::remove_all(out);
   fs::remove(log);
 }
 
-TEST_CASE("smoke study under mpirun --oversubscribe -n 3 gives the local tables" * doctest::skip(!kMpi)) {
+TEST_CASE("smoke study under mpirun --oversubscribe -n 3 gives the local tables") {
+  require_mpi();
   const fs::path out = fresh("mpi3"), log = out.string() + ".log";
   const int rc = sh(mpirun("-n 3") + slosh_cmd("study --preset smoke --out '" + out.string() + "'"), log);
   const std::string text = slosh::read_text_file(log);
@@ -122,8 +132,8 @@ TEST_CASE("smoke study under mpirun --oversubscribe -n 3 gives the local tables"
   std::set<int> ranks;
   for (const auto& [id, t] : m["tasks"].items()) {
     CHECK(t["status"] == "done");
-    CHECK(!t["ran_on"].value("host", "").empty());
-    const int r = t["ran_on"].value("rank", -1);
+    CHECK(!t.at("ran_on").value("host", "").empty());
+    const int r = t.at("ran_on").value("rank", -1);
     if (id.rfind("sph/", 0) == 0)
       ranks.insert(r);
     else
@@ -135,8 +145,8 @@ TEST_CASE("smoke study under mpirun --oversubscribe -n 3 gives the local tables"
   fs::remove(log);
 }
 
-TEST_CASE("a rank killed mid-case: that case fails, the others finish, and the rerun resumes it" *
-          doctest::skip(!kMpi)) {
+TEST_CASE("a rank killed mid-case: that case fails, the others finish, and the rerun resumes it") {
+  require_mpi();
   const fs::path out = fresh("kill"), log = out.string() + ".log";
   const std::string cmd =
       mpirun("--enable-recovery -n 3") + slosh_cmd("study " + kThree + " --out '" + out.string() + "'");
@@ -254,13 +264,13 @@ echo $id
   CHECK(calls.find("--array=0-1") != std::string::npos);
   CHECK(calls.find("--dependency=afterok:101") != std::string::npos);
   const json m = manifest(out);
-  std::set<std::string> elements;
+  std::set<json> elements;
   for (const auto& [id, t] : m["tasks"].items())
     if (id.rfind("sph/", 0) == 0) {
       CHECK(t["status"] == "reused");
-      elements.insert(t["ran_on"].value("slurm_job", ""));
+      elements.insert(t.at("ran_on").value("slurm_job", json()));
     }
-  CHECK(elements == std::set<std::string>{"101_0", "101_1"});
+  CHECK(elements == std::set<json>{"101_0", "101_1"});
   same_tables(out, kRef / "three");
   fs::remove_all(out);
   fs::remove_all(bin);
