@@ -43,6 +43,9 @@ void add_report_task(TaskGraph& g, const StageEnv& env);
 /// Per case: particle counts, a time-step estimate (for the ETA printed before a run) and the resolution
 /// limit of the case ("" if none).
 json sph_plan(const Study& st);
+/// Estimated particle-steps of the heavy tasks of `g` (sph/CASE, freedecay/TANK-FILL), from the study
+/// alone (for --plan, --shard and the ETA over ranks).
+WorkEstimate heavy_work(const Study& st, const TaskGraph& g);
 
 /// Why a case's roof interaction is not resolved ("not resolved at dx = 0.2 m: 2h = 0.64 m > freeboard
 /// 0.15 m"), or "" when the freeboard is at least 2h: closer, the roof particles' kernels reach the still
