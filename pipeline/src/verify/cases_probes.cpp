@@ -95,7 +95,7 @@ void sph::probe_reading_rows(const SimRun& r, double t0, double f, bool checked,
     const std::string src =
         "analytic.md §4 recipe 2 (8 modes) at the same x, least-squares harmonic amplitude after the ramp";
     const double ms = forced_amplitude(ts, s, f), ma = forced_amplitude(ts, a, f);
-    rows.push_back(checked ? rel_row(q, ms, ma, 0.03, "m", src + "; bound 3 % at L/dx >= 60 (solver.md §3)")
+    rows.push_back(checked ? rel_row(q, ms, ma, 0.03, "m", src + "; bound 3 % at L/dx >= 60 (docs/solver.md §3)")
                            : info_row(q, ms, ma, "m", src + "; reported (the 3 % case runs at L/dx = 60)"));
     rows.push_back(
         info_row("correlation with the modal solution, " + rd.name, pearson(s, a), 1.0, "", "reported"));
