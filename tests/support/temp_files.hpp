@@ -1,0 +1,45 @@
+#pragma once
+// Scratch files and folders for tests, removed at scope exit; names carry the process id so that tests
+// running side by side (ctest -j) never share one.
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "slosh/common/io.hpp"
+
+namespace slosh::test {
+
+/// A file with the given text, removed at scope exit.
+struct TempFile {
+  std::filesystem::path path;
+  TempFile(const std::string& name, const std::string& text)
+      : path(std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)) {
+    slosh::write_text_atomic(path, text);
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+};
+
+/// An empty folder, removed with its contents at scope exit.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() / ("slosh-" + name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::filesystem::path operator/(const std::string& rel) const { return path / rel; }
+};
+
+}  // namespace slosh::test
