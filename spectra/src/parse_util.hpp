@@ -2,6 +2,8 @@
 // Internal helpers for the record readers: number scanning that accepts Fortran E-format values that
 // touch each other ("1.1365572E-02-5.7981615E-03"), upper-casing, and unit detection from header text.
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,8 +50,21 @@ inline std::size_t number_length(std::string_view s, std::size_t i) {
   return j - i;
 }
 
+/// The value of a complete number token (Fortran D exponents read as E); nullopt if `tok` is not one
+/// number as a whole ("0.02.5", "1e", "") or its value is not a finite double ("1e999").
+inline std::optional<double> parse_number(std::string_view tok) {
+  if (tok.empty() || number_length(tok, 0) != tok.size()) return std::nullopt;
+  std::string t(tok);
+  for (auto& c : t)
+    if (c == 'd' || c == 'D') c = 'E';
+  const double v = std::strtod(t.c_str(), nullptr);
+  if (!std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
 /// Appends every number of `line` to `out`. Numbers are separated by blanks, commas, semicolons, or
-/// touch when the next one starts with a sign. Returns the first offending token (empty if all numeric).
+/// touch when the next one starts with a sign. Returns the first offending token (empty if all numeric);
+/// a number too large for a double ("1e999") is an offending token too.
 inline std::string scan_numbers(std::string_view line, std::vector<double>& out) {
   std::size_t i = 0;
   while (i < line.size()) {
@@ -65,26 +80,35 @@ inline std::string scan_numbers(std::string_view line, std::vector<double>& out)
       while (e < line.size() && !is_sep(line[e])) ++e;
       return std::string(line.substr(i, e - i));
     }
-    std::string tok(line.substr(i, n));
-    for (auto& c : tok)
-      if (c == 'd' || c == 'D') c = 'E';
-    out.push_back(std::strtod(tok.c_str(), nullptr));
+    const auto v = parse_number(line.substr(i, n));
+    if (!v) return std::string(line.substr(i, n));
+    out.push_back(*v);
     i += n;
   }
   return {};
+}
+
+/// Whether an offending token of scan_numbers() is a number out of a double's range ("1e999").
+inline bool is_overflowing_number(std::string_view bad) {
+  return !bad.empty() && number_length(bad, 0) == bad.size();
 }
 
 /// Numbers of a data line, or InputError "file:line: non-numeric token 'x'".
 inline void numbers_or_throw(std::string_view line, std::vector<double>& out, const std::string& file,
                              std::size_t lineno) {
   const std::string bad = scan_numbers(line, out);
-  if (!bad.empty()) throw InputError(where(file, lineno, fmt::format("non-numeric token '{}'", bad)));
+  if (bad.empty()) return;
+  if (is_overflowing_number(bad))
+    throw InputError(where(file, lineno, fmt::format("value '{}' is not a finite number", bad)));
+  throw InputError(where(file, lineno, fmt::format("non-numeric token '{}'", bad)));
 }
 
-/// Whether `line` is only numbers (at least one).
+/// Whether `line` is only numbers (at least one), counting numbers too large for a double as numbers
+/// (so that a data line holding "1e999" is read as data and rejected there, not taken for a header).
 inline bool all_numeric(std::string_view line) {
   std::vector<double> v;
-  return scan_numbers(line, v).empty() && !v.empty();
+  const std::string bad = scan_numbers(line, v);
+  return bad.empty() ? !v.empty() : is_overflowing_number(bad);
 }
 
 /// Acceleration units named in free header text ("UNITS OF G", "(g)", "cm/s^2", "gal"), if any.

@@ -8,6 +8,19 @@
 
 namespace slosh::spectra::detail {
 
+void check_dt_range(double dt, const std::string& file, std::size_t line, const std::string& key) {
+  if (!(dt >= kMinDt && dt <= kMaxDt))
+    throw InputError(where(file, line,
+                           fmt::format("{} = {} s is outside the sample intervals accepted, {} to {} s", key,
+                                       dt, kMinDt, kMaxDt)));
+}
+
+std::size_t max_values(const std::vector<std::string>& lines, std::size_t first) {
+  std::size_t bytes = 0;
+  for (std::size_t i = first; i < lines.size(); ++i) bytes += lines[i].size() + 1;
+  return bytes / 2 + 1;
+}
+
 namespace {
 
 void check_count(std::size_t declared, std::size_t found, const std::string& file, std::size_t line,
@@ -25,6 +38,30 @@ std::vector<double> read_values(const std::vector<std::string>& lines, std::size
   v.reserve(expect);
   for (std::size_t i = first; i < lines.size(); ++i) numbers_or_throw(lines[i], v, file, i + 1);
   return v;
+}
+
+/// A count field ("NPTS", "NDATA") as a whole non-negative integer no larger than `bound`.
+std::size_t count_field(const std::string& text, std::size_t bound, const std::string& file, std::size_t line,
+                        const char* key) {
+  const auto v = parse_number(text);
+  if (!v || *v < 0.0 || *v != std::floor(*v) || text.find_first_of(".eEdD") != std::string::npos)
+    throw InputError(where(file, line, fmt::format("{} = '{}' is not a whole number of samples", key, text)));
+  if (*v > static_cast<double>(bound))
+    throw InputError(
+        where(file, line,
+              fmt::format("{} = {} but the rest of the file can hold at most {} values", key, text, bound)));
+  return static_cast<std::size_t>(*v);
+}
+
+/// A sample interval field: a number in [kMinDt, kMaxDt] s.
+double dt_field(const std::string& text, const std::string& file, std::size_t line, const char* key) {
+  const auto v = parse_number(text);
+  if (!v) throw InputError(where(file, line, fmt::format("{} = '{}' is not a number", key, text)));
+  if (!(*v > 0.0))
+    throw InputError(
+        where(file, line, fmt::format("{} = {} s: the sample interval must be positive", key, text)));
+  check_dt_range(*v, file, line, key);
+  return *v;
 }
 
 bool is_int_line(const std::string& s, std::size_t n) {
@@ -48,6 +85,7 @@ RawRecord read_at2(const std::vector<std::string>& lines, const std::string& fil
   std::optional<At2Header> h;
   for (; hline < std::min<std::size_t>(lines.size(), 6) && !h; ++hline)
     h = parse_at2_header_line(lines[hline]);
+  if (!h) throw InputError(where(file, 0, "no 'NPTS= .., DT= ..' line in the first 6 lines (PEER AT2)"));
   // hline is now the index of the first data line (the one after NPTS/DT).
   for (std::size_t i = 0; i < hline; ++i) r.header.push_back(trim(lines[i]));
   if (r.header.size() >= 2) r.description = r.header[1];
@@ -57,9 +95,10 @@ RawRecord read_at2(const std::vector<std::string>& lines, const std::string& fil
   if (u.find("VELOCITY") != std::string::npos || u.find("DISPLACEMENT") != std::string::npos)
     throw InputError(where(file, 3, "header describes a velocity or displacement series, not acceleration"));
   r.units = units_in_text(text);
-  r.dt = h->dt;
-  r.values = read_values(lines, hline, file, h->npts);
-  check_count(h->npts, r.values.size(), file, hline, "NPTS");
+  r.dt = dt_field(h->dt, file, hline, "DT");
+  const std::size_t npts = count_field(h->npts, max_values(lines, hline), file, hline, "NPTS");
+  r.values = read_values(lines, hline, file, npts);
+  check_count(npts, r.values.size(), file, hline, "NPTS");
   return r;
 }
 
@@ -79,18 +118,34 @@ RawRecord read_smc(const std::vector<std::string>& lines, const std::string& fil
   // integer header #16 = number of comment lines, #17 = number of samples; real header #2 = samples/s.
   // Null values: -32768 (integers), 1.7E+38 (reals). SMC stores acceleration in cm/s^2.
   RawRecord r;
+  if (lines.size() < 27)
+    throw InputError(where(file, lines.size(), "file ends inside the SMC header (27 lines)"));
   for (std::size_t i = 0; i < 11; ++i) r.header.push_back(trim(lines[i]));
   std::vector<double> ints, reals;
   for (std::size_t i = 11; i < 17; ++i) numbers_or_throw(lines[i], ints, file, i + 1);
   for (std::size_t i = 17; i < 27; ++i) numbers_or_throw(lines[i], reals, file, i + 1);
-  const auto ncomment = static_cast<long>(ints[15]);
-  const auto npts = static_cast<long>(ints[16]);
-  const double sps = reals[1];
-  if (ncomment < 0 || npts <= 0)
-    throw InputError(where(file, 12, "integer header: comment count or NPTS missing"));
-  if (!(sps > 0.0) || sps > 1e30) throw InputError(where(file, 18, "real header: sampling rate missing"));
-  const std::size_t first = 27 + static_cast<std::size_t>(ncomment);
+  if (ints.size() < 17 || reals.size() < 2)
+    throw InputError(where(file, 12, "integer or real header shorter than the SMC layout (6 x 8, 10 x 5)"));
+  if (!(ints[15] >= 0.0) || ints[15] > static_cast<double>(lines.size()))
+    throw InputError(where(file, 13,
+                           fmt::format("integer header #16: {} comment lines, but the file has {} lines",
+                                       ints[15], lines.size())));
+  const std::size_t first = 27 + static_cast<std::size_t>(ints[15]);
   if (first > lines.size()) throw InputError(where(file, lines.size(), "file ends inside the comment lines"));
+  const std::size_t bound = max_values(lines, first);
+  if (!(ints[16] > 0.0) || ints[16] > static_cast<double>(bound))
+    throw InputError(
+        where(file, 13,
+              fmt::format("integer header #17: NPTS = {} but the rest of the file can hold 1 to {} "
+                          "values",
+                          ints[16], bound)));
+  const auto npts = static_cast<std::size_t>(ints[16]);
+  const double sps = reals[1];
+  if (!(sps >= 1.0 / kMaxDt) || sps > 1e30)
+    throw InputError(where(file, 18,
+                           fmt::format("real header #2: sampling rate {} samples/s is missing or below "
+                                       "{} samples/s",
+                                       sps, 1.0 / kMaxDt)));
   std::string comments;
   for (std::size_t i = 27; i < first; ++i) {
     r.header.push_back(trim(lines[i]));
@@ -104,8 +159,8 @@ RawRecord read_smc(const std::vector<std::string>& lines, const std::string& fil
   // (g -> cm/s^2), which confirms it. Any other explicit scale factor is reported in the header only.
   r.units = AccelUnit::CmPerS2;
   r.dt = 1.0 / sps;
-  r.values = read_values(lines, first, file, static_cast<std::size_t>(npts));
-  check_count(static_cast<std::size_t>(npts), r.values.size(), file, 13, "NPTS (integer header #17)");
+  r.values = read_values(lines, first, file, npts);
+  check_count(npts, r.values.size(), file, 13, "NPTS (integer header #17)");
   return r;
 }
 
@@ -124,16 +179,10 @@ RawRecord read_esm(const std::vector<std::string>& lines, const std::string& fil
     r.header.push_back(t);
     const std::string key = upper(trim(t.substr(0, colon)));
     const std::string val = trim(t.substr(colon + 1));
-    auto num = [&]() {
-      std::vector<double> v;
-      if (!scan_numbers(val, v).empty() || v.size() != 1)
-        throw InputError(where(file, i + 1, fmt::format("{}: '{}' is not a number", key, val)));
-      return v[0];
-    };
     if (key == "NDATA")
-      ndata = static_cast<std::size_t>(num()), ndata_line = i + 1;
+      ndata = count_field(val, max_values(lines, i + 1), file, i + 1, "NDATA"), ndata_line = i + 1;
     else if (key == "SAMPLING_INTERVAL_S")
-      r.dt = num();
+      r.dt = dt_field(val, file, i + 1, "SAMPLING_INTERVAL_S");
     else if (key == "UNITS") {
       try {
         r.units = parse_accel_unit(val);
@@ -166,6 +215,7 @@ std::size_t count_text_columns(const std::vector<std::string>& lines, const std:
     std::vector<double> v;
     if (!scan_numbers(lines[i], v).empty()) continue;  // a CSV column header such as "time,acc (g)"
     if (v.size() == 1 || v.size() == 2) return v.size();
+    if (v.empty()) throw InputError(where(file, i + 1, "no values on this line (only separators)"));
     throw InputError(where(file, i + 1,
                            fmt::format("unrecognised record format: {} columns (expected 1 or 2, "
                                        "or a PEER/SMC/ESM header)",

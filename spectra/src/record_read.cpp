@@ -35,15 +35,11 @@ namespace detail {
 std::optional<At2Header> parse_at2_header_line(const std::string& line) {
   const std::string u = upper(line);
   if (u.find("NPTS") == std::string::npos || u.find("DT") == std::string::npos) return std::nullopt;
-  static const std::regex named(R"(NPTS\s*=\s*(\d+)\s*,?\s*DT\s*=\s*([-+0-9.eEdD]+))");
-  static const std::regex nga1(R"(^\s*(\d+)\s+([-+0-9.eEdD]+)\s+NPTS\s*,?\s*DT)");
+  static const std::regex named(R"(NPTS\s*=\s*([-+0-9.eEdD]+)\s*,?\s*DT\s*=\s*([-+0-9.eEdD]+))");
+  static const std::regex nga1(R"(^\s*([-+0-9.eEdD]+)\s+([-+0-9.eEdD]+)\s+NPTS\s*,?\s*DT)");
   std::smatch m;
-  if (std::regex_search(u, m, named) || std::regex_search(u, m, nga1)) {
-    At2Header h;
-    h.npts = std::stoul(m[1].str());
-    h.dt = std::strtod(m[2].str().c_str(), nullptr);
-    return h;
-  }
+  if (std::regex_search(u, m, named) || std::regex_search(u, m, nga1))
+    return At2Header{m[1].str(), m[2].str()};
   return std::nullopt;
 }
 
@@ -94,9 +90,7 @@ void resolve_units(Record& r, std::optional<AccelUnit> header_units, const ReadO
 }
 
 void check_dt(const Record& r, double header_dt, const ReadOptions& opt) {
-  if (!(header_dt > 0.0) || !std::isfinite(header_dt))
-    throw InputError(
-        where(r.path.string(), 0, fmt::format("sample interval {} s is not positive", header_dt)));
+  detail::check_dt_range(header_dt, r.path.string(), 0, "the sample interval");
   if (opt.dt && std::abs(*opt.dt - header_dt) > 1e-6 * header_dt)
     throw InputError(
         where(r.path.string(), 0,
@@ -106,14 +100,17 @@ void check_dt(const Record& r, double header_dt, const ReadOptions& opt) {
 }  // namespace
 
 Record read_record(const std::filesystem::path& path, const ReadOptions& options) {
-  if (!std::filesystem::exists(path)) throw InputError(fmt::format("{}: no such file", path.string()));
-  if (options.dt && !(*options.dt > 0.0))
-    throw InputError(fmt::format("--dt {} must be positive", *options.dt));
-  const auto lines = read_lines(path);
-  const std::string file = path.string();
+  return parse_record(read_text_file(path, kMaxRecordBytes), path.string(), options);
+}
+
+Record parse_record(const std::string& text, const std::string& name, const ReadOptions& options,
+                    std::optional<RecordFormat> format) {
+  if (options.dt) detail::check_dt_range(*options.dt, "--dt", 0, "the sample interval");
+  const auto lines = split_lines(text);
+  const std::string& file = name;
   Record r;
-  r.path = path;
-  r.format = detect(lines, file);
+  r.path = name;
+  r.format = format ? *format : detect(lines, file);
   detail::RawRecord raw;
   switch (r.format) {
     case RecordFormat::PeerAt2:
@@ -145,7 +142,13 @@ Record read_record(const std::filesystem::path& path, const ReadOptions& options
   r.accel.units = "m/s2";
   const double f = to_si_factor(r.file_units);
   r.accel.values.resize(raw.values.size());
-  for (std::size_t i = 0; i < raw.values.size(); ++i) r.accel.values[i] = raw.values[i] * f;
+  for (std::size_t i = 0; i < raw.values.size(); ++i) {
+    r.accel.values[i] = raw.values[i] * f;
+    if (!std::isfinite(r.accel.values[i]))
+      throw InputError(where(file, 0,
+                             fmt::format("sample {} = {} {} is too large to convert to m/s2", i + 1,
+                                         raw.values[i], to_string(r.file_units))));
+  }
   return r;
 }
 

@@ -38,6 +38,7 @@ void parse_comment(const std::string& line, std::size_t lineno, const std::strin
     std::vector<double> v;
     if (!scan_numbers(val, v).empty() || v.size() != 1)
       throw InputError(where(file, lineno, fmt::format("dt: '{}' is not a number", val)));
+    if (!(v[0] > 0.0)) throw InputError(where(file, lineno, fmt::format("dt: {} s must be positive", v[0])));
     h.dt = v[0];
   } else if (key == "SYNTHETIC") {
     h.synthetic = upper(val) == "TRUE" || upper(val) == "YES" || val == "1";
@@ -87,13 +88,14 @@ RawRecord read_text_columns(const std::vector<std::string>& lines, const std::st
     std::vector<double> v;
     const std::string bad = scan_numbers(s, v);
     if (!bad.empty()) {
-      if (line_of.empty()) {
+      if (line_of.empty() && !is_overflowing_number(bad)) {
         r.header.push_back(s);  // column header line
         free_text += s + "\n";
         continue;
       }
-      throw InputError(where(file, i + 1, fmt::format("non-numeric token '{}'", bad)));
+      numbers_or_throw(s, v, file, i + 1);  // throws, naming the token
     }
+    if (v.empty()) throw InputError(where(file, i + 1, "no values on this line (only separators)"));
     if (ncol == 0) ncol = v.size();
     if (v.size() != ncol)
       throw InputError(

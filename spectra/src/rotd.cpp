@@ -29,7 +29,7 @@ std::vector<double> rotated_peaks(const std::vector<double>& u1, const std::vect
 
 std::vector<RotDPoint> rotd_spectrum(const TimeSeries& a1, const TimeSeries& a2,
                                      const SpectrumOptions& options) {
-  options.validate();
+  options.validate(a1.size() >= a2.size() ? a1 : a2);  // the shorter is zero-padded to the longer
   if (options.method != SpectrumMethod::NigamJennings)
     throw InputError("RotD: only the nj method is supported");
   if (std::abs(a1.dt - a2.dt) > 1e-9 * a1.dt)

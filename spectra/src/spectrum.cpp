@@ -3,6 +3,7 @@
 // periods, so 16 oscillators share each broadcast excitation sample.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "slosh/common/error.hpp"
@@ -14,7 +15,23 @@
 
 namespace slosh::spectra {
 
+PeriodRange period_range(const TimeSeries& accel) {
+  PeriodRange r;
+  const std::size_t n = std::max<std::size_t>(accel.size(), 1);
+  r.max_substeps = static_cast<int>(std::clamp<std::size_t>(kMaxSubsampled / n, 1, kMaxSubsteps));
+  // ns = int(10 dt/T - 0.01) + 1 <= N holds for every T >= 10 dt / N.
+  r.min = 10.0 * accel.dt / r.max_substeps;
+  r.max = 2.0e4 * accel.dt;
+  return r;
+}
+
 void SpectrumOptions::validate() const {
+  if (periods.size() > kMaxPeriods)
+    throw InputError(
+        fmt::format("spectrum: {} periods, more than the {} accepted", periods.size(), kMaxPeriods));
+  if (dampings.size() > kMaxDampings)
+    throw InputError(
+        fmt::format("spectrum: {} damping ratios, more than the {} accepted", dampings.size(), kMaxDampings));
   if (periods.empty()) throw InputError("spectrum: no periods given");
   for (double t : periods)
     if (!(t > 0.0) || !std::isfinite(t))
@@ -26,6 +43,35 @@ void SpectrumOptions::validate() const {
     for (double z : dampings)
       if (!(z > 0.0))
         throw InputError("spectrum: the fft method needs damping > 0 (its zero pad is ln(100)/(zeta w))");
+}
+
+void SpectrumOptions::validate(const TimeSeries& accel, const std::string& what) const {
+  validate();
+  if (accel.size() < 2 || !(accel.dt > 0.0) || !std::isfinite(accel.dt))
+    throw InputError(fmt::format("{}: the record needs >= 2 samples and a positive dt", what));
+  const PeriodRange r = period_range(accel);
+  for (double t : periods)
+    if (!(t >= r.min && t <= r.max))
+      throw InputError(
+          fmt::format("{}: period {} s is outside the range this record supports, {:.6g} to {:.6g} s (dt = "
+                      "{} s, {} samples: "
+                      "below {:.6g} s the oscillator is rigid, SA = PGA, and would need more than {} "
+                      "sub-steps per sample; "
+                      "above 2e4 dt the Nigam-Jennings recurrence loses its digits)",
+                      what, t, r.min, r.max, accel.dt, accel.size(), r.min, r.max_substeps));
+  if (method != SpectrumMethod::Fft) return;
+  for (double z : dampings)
+    for (double t : periods) {
+      // fft_oscillator's length: the record, a zero pad of ln(100)/(zeta w) s, upsampled by ceil(10 dt/T).
+      const double pad = std::log(100.0) * t / (2.0 * kPi * z * accel.dt);
+      const double up = std::max(1.0, std::ceil(10.0 * accel.dt / t));
+      if ((static_cast<double>(accel.size()) + pad) * up > static_cast<double>(kMaxSubsampled))
+        throw InputError(
+            fmt::format("{}: the fft method at damping {} and period {} s needs {:.3g} samples (zero pad "
+                        "ln(100)/(zeta w)), "
+                        "more than {}; use --method nj or a larger damping",
+                        what, z, t, (static_cast<double>(accel.size()) + pad) * up, kMaxSubsampled));
+    }
 }
 
 std::string to_string(ShortPeriodMode m) {
@@ -57,7 +103,9 @@ SpectrumMethod parse_spectrum_method(const std::string& name) {
 int substeps_for(double period, double dt) {
   // Boore TSPP icmpmx / Youngs & Idriss ucmpmx: ns = int(10 dt/T - 0.01) + 1.
   const double x = 10.0 * dt / period - 0.01;
-  return x <= 0.0 ? 1 : static_cast<int>(x) + 1;
+  if (!(x > 0.0)) return 1;
+  if (x >= static_cast<double>(std::numeric_limits<int>::max() - 1)) return std::numeric_limits<int>::max();
+  return static_cast<int>(x) + 1;
 }
 
 namespace detail {
@@ -147,52 +195,42 @@ namespace {
 std::vector<SpectrumPoint> nj_spectrum(const TimeSeries& accel, const SpectrumOptions& o) {
   using namespace detail;
   const auto osc = oscillators(o, accel.dt);
-  // Buckets of equal ns share one interpolated excitation (computed once per ns, not per period).
+  // Buckets of equal ns share one interpolated excitation, computed once per ns (not per period) and
+  // freed before the next, so memory stays at one sub-stepped record however many buckets there are.
   std::map<int, std::vector<std::size_t>> buckets;
   for (const auto& x : osc) buckets[x.ns].push_back(x.index);
-  std::vector<std::vector<double>> signals;
-  struct Block {
-    std::size_t signal, first, count;
-    int ns;
-  };
-  std::vector<Block> blocks;
-  std::vector<std::size_t> order;
-  for (const auto& [ns, ids] : buckets) {
-    signals.push_back(excitation_for(accel.values, ns, o.short_period));
-    for (std::size_t s = 0; s < ids.size(); s += kLanes)
-      blocks.push_back(
-          {signals.size() - 1, order.size() + s, std::min<std::size_t>(kLanes, ids.size() - s), ns});
-    order.insert(order.end(), ids.begin(), ids.end());
-  }
   std::vector<SpectrumPoint> out(osc.size());
-  parallel_for(blocks.size(), 1, [&](std::size_t lo, std::size_t hi) {
-    for (std::size_t b = lo; b < hi; ++b) {
-      const Block& blk = blocks[b];
-      LaneCoeffs c{};
-      const double h = accel.dt / blk.ns;
-      for (int l = 0; l < kLanes; ++l) {  // unused lanes repeat the block's last oscillator
-        const auto& x =
-            osc[order[blk.first + std::min<std::size_t>(static_cast<std::size_t>(l), blk.count - 1)]];
-        set_lane(c, l, 2.0 * kPi / x.period, x.damping, h);
+  for (const auto& bucket : buckets) {
+    const int ns = bucket.first;  // not a structured binding: clang 14 cannot capture one in a lambda
+    const std::vector<std::size_t>& ids = bucket.second;
+    const std::vector<double> signal = excitation_for(accel.values, ns, o.short_period);
+    const std::size_t nblocks = (ids.size() + kLanes - 1) / kLanes;
+    parallel_for(nblocks, 1, [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t b = lo; b < hi; ++b) {
+        const std::size_t first = b * kLanes, count = std::min<std::size_t>(kLanes, ids.size() - first);
+        LaneCoeffs c{};
+        const double h = accel.dt / ns;
+        for (int l = 0; l < kLanes; ++l) {  // unused lanes repeat the block's last oscillator
+          const auto& x = osc[ids[first + std::min<std::size_t>(static_cast<std::size_t>(l), count - 1)]];
+          set_lane(c, l, 2.0 * kPi / x.period, x.damping, h);
+        }
+        LanePeaks p{};
+        nj_lanes(signal.data(), signal.size(), c, p);
+        for (std::size_t l = 0; l < count; ++l) {
+          const auto& x = osc[ids[first + l]];
+          const double w = 2.0 * kPi / x.period;
+          out[x.index] = {x.damping, x.period, p.sd[l], p.sv[l], p.sa[l], w * p.sd[l], w * w * p.sd[l]};
+        }
       }
-      LanePeaks p{};
-      nj_lanes(signals[blk.signal].data(), signals[blk.signal].size(), c, p);
-      for (std::size_t l = 0; l < blk.count; ++l) {
-        const auto& x = osc[order[blk.first + l]];
-        const double w = 2.0 * kPi / x.period;
-        out[x.index] = {x.damping, x.period, p.sd[l], p.sv[l], p.sa[l], w * p.sd[l], w * w * p.sd[l]};
-      }
-    }
-  });
+    });
+  }
   return out;
 }
 
 }  // namespace
 
 std::vector<SpectrumPoint> response_spectrum(const TimeSeries& accel, const SpectrumOptions& options) {
-  options.validate();
-  if (accel.size() < 2 || !(accel.dt > 0.0))
-    throw InputError("spectrum: record needs >= 2 samples and dt > 0");
+  options.validate(accel);
   if (options.method == SpectrumMethod::Fft) return detail::fft_spectrum(accel, options);
   return nj_spectrum(accel, options);
 }

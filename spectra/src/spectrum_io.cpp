@@ -23,6 +23,19 @@ std::vector<double> number_list(const std::string& text, const std::string& what
 
 }  // namespace
 
+std::vector<double> parse_period_lines(const std::vector<std::string>& lines, const std::string& name) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::string l = lines[i].substr(0, lines[i].find('#'));
+    if (detail::trim(l).empty()) continue;
+    auto v = number_list(l, where(name, i + 1, "period"));
+    out.insert(out.end(), v.begin(), v.end());
+    if (out.size() > kMaxPeriods)
+      throw InputError(where(name, i + 1, fmt::format("more than {} periods", kMaxPeriods)));
+  }
+  return out;
+}
+
 std::vector<double> parse_periods(const std::string& spec) {
   const std::string s = detail::trim(spec);
   if (s.empty()) throw InputError("--periods: empty");
@@ -31,13 +44,7 @@ std::vector<double> parse_periods(const std::string& spec) {
     const std::filesystem::path file = s.substr(1);
     if (!std::filesystem::exists(file))
       throw InputError(fmt::format("--periods {}: no such file", file.string()));
-    const auto lines = read_lines(file);
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      std::string l = lines[i].substr(0, lines[i].find('#'));
-      if (detail::trim(l).empty()) continue;
-      auto v = number_list(l, where(file.string(), i + 1, "period"));
-      out.insert(out.end(), v.begin(), v.end());
-    }
+    out = parse_period_lines(read_lines(file, kMaxPeriods * 64), file.string());
   } else if (s.find(':') != std::string::npos) {
     std::string t = s;
     for (auto& c : t)
@@ -46,6 +53,9 @@ std::vector<double> parse_periods(const std::string& spec) {
     if (v.size() != 3 || !(v[0] > 0) || !(v[1] > v[0]) || v[2] < 2 || v[2] != std::floor(v[2]))
       throw InputError(
           fmt::format("--periods {}: expected start:stop:count with 0 < start < stop, count >= 2", spec));
+    if (v[2] > static_cast<double>(kMaxPeriods))
+      throw InputError(fmt::format("--periods {}: count {} is more than the {} periods accepted", spec, v[2],
+                                   kMaxPeriods));
     const auto n = static_cast<std::size_t>(v[2]);
     for (std::size_t i = 0; i < n; ++i)
       out.push_back(v[0] * std::pow(v[1] / v[0], static_cast<double>(i) / static_cast<double>(n - 1)));
@@ -53,8 +63,12 @@ std::vector<double> parse_periods(const std::string& spec) {
     out = number_list(s, fmt::format("--periods {}", spec));
   }
   if (out.empty()) throw InputError(fmt::format("--periods {}: no periods", spec));
+  if (out.size() > kMaxPeriods)
+    throw InputError(
+        fmt::format("--periods {}: {} periods, more than the {} accepted", spec, out.size(), kMaxPeriods));
   for (double t : out)
-    if (!(t > 0.0)) throw InputError(fmt::format("--periods {}: period {} must be positive", spec, t));
+    if (!(t > 0.0) || !std::isfinite(t))
+      throw InputError(fmt::format("--periods {}: period {} must be positive", spec, t));
   return out;
 }
 
@@ -63,6 +77,8 @@ std::vector<double> default_periods() { return parse_periods("0.01:20:100"); }
 std::vector<double> parse_dampings(const std::string& list) {
   auto v = number_list(list, fmt::format("--damping {}", list));
   if (v.empty()) throw InputError("--damping: empty");
+  if (v.size() > kMaxDampings)
+    throw InputError(fmt::format("--damping: {} ratios, more than the {} accepted", v.size(), kMaxDampings));
   for (double z : v)
     if (!(z >= 0.0 && z < 1.0))
       throw InputError(fmt::format("--damping {}: {} is not a fraction of critical in [0, 1)", list, z));

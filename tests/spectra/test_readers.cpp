@@ -7,23 +7,13 @@
 
 #include "slosh/common/io.hpp"
 #include "slosh/spectra/record.hpp"
+#include "temp_files.hpp"
 
 namespace sp = slosh::spectra;
 
 namespace {
 
-/// A temporary file removed at scope exit.
-struct TempFile {
-  std::filesystem::path path;
-  TempFile(const std::string& name, const std::string& text)
-      : path(std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)) {
-    slosh::write_text_atomic(path, text);
-  }
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
-};
+using slosh::test::TempFile;
 
 std::string eol(std::string text, const std::string& e) {
   std::string out;

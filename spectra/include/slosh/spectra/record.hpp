@@ -1,5 +1,6 @@
 #pragma once
 // Reading ground-motion records. Public API shared with analytic/, pipeline/ and app/ (keep stable).
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -37,7 +38,18 @@ struct Record {
 /// column, ...). Units: `options.units` if given, else the header's ("UNITS OF G", SMC = cm/s^2, ESM
 /// UNITS key, "# units:" comment, a CSV column header "acc (g)"); a file that states none (for example a
 /// bare two-column .dat file) is an InputError asking for --units: there is no silent default.
+/// Only regular files of at most kMaxRecordBytes are read (a FIFO, a folder or a device is an InputError
+/// before anything is opened).
 Record read_record(const std::filesystem::path& path, const ReadOptions& options = {});
+
+/// The largest record file read, bytes: 256 MiB is a 16-million-sample text record, 100 times the longest
+/// published accelerograms; anything larger is refused before it is read into memory.
+inline constexpr std::uintmax_t kMaxRecordBytes = 256u << 20;
+
+/// read_record() on text already in memory; `name` stands for the file in messages. `format` forces one
+/// reader instead of detecting it from the content (the fuzz targets use this to reach each reader).
+Record parse_record(const std::string& text, const std::string& name, const ReadOptions& options = {},
+                    std::optional<RecordFormat> format = std::nullopt);
 
 /// Metadata of a motion file written by slosh (read back by read_record as "two-column").
 struct MotionFileMeta {

@@ -10,10 +10,15 @@ namespace slosh::spectra {
 
 /// SPEC: a comma list "0.1,0.2,1", "start:stop:count" (log-spaced, inclusive), or "@file" (one period per
 /// line or comma-separated; '#' comments). Throws InputError naming the SPEC (and file:line).
+/// At most kMaxPeriods periods, each positive and finite; the record's own limits are checked by
+/// SpectrumOptions::validate(accel).
 std::vector<double> parse_periods(const std::string& spec);
+/// The periods of the lines of an "@file" (numbers separated by blanks or commas, '#' starts a comment);
+/// `name` stands for the file in messages ("name:3: ...").
+std::vector<double> parse_period_lines(const std::vector<std::string>& lines, const std::string& name);
 /// The default: 100 log-spaced periods from 0.01 s to 20 s.
 std::vector<double> default_periods();
-/// "0.005,0.05" -> {0.005, 0.05}.
+/// "0.005,0.05" -> {0.005, 0.05}; at most kMaxDampings, each in [0, 1).
 std::vector<double> parse_dampings(const std::string& list);
 
 /// '#' metadata of a spectrum CSV.
