@@ -40,10 +40,14 @@ Excitation Excitation::parse(std::string_view text) {
   if (!kv.count("a0") || !kv.count("f"))
     throw InputError(fmt::format("motion '{}': harmonic needs a0= and f=", text));
   const double a0 = parse_acceleration(kv["a0"]);
+  if (!(a0 > 0.0))
+    throw InputError(
+        fmt::format("motion '{}': a0 must be a positive amplitude (use 'none' for no motion)", text));
   char* end = nullptr;
   const double f = std::strtod(kv["f"].c_str(), &end);
-  if (kv["f"].empty() || *end != '\0' || !(f > 0.0) || !std::isfinite(f))
-    throw InputError(fmt::format("motion '{}': f must be a positive frequency in Hz", text));
+  // 100 Hz is above any earthquake or shake-table motion (records hold nothing above their 25-50 Hz filters).
+  if (kv["f"].empty() || *end != '\0' || !(f > 0.0) || !(f <= 100.0))
+    throw InputError(fmt::format("motion '{}': f must be a frequency in (0, 100] Hz", text));
   for (const auto& [k, v] : kv)
     if (k != "a0" && k != "f")
       throw InputError(fmt::format("motion '{}': unknown key '{}' (a0, f)", text, k));
@@ -108,6 +112,9 @@ void SimulationConfig::validate() const {
           "too coarse for the tank (need at least 8 particles across)");
   require(finite_pos(duration), "duration", "must be positive, s");
   require(std::isfinite(start) && start >= 0.0, "start", "must be >= 0 s");
+  require(excitation.kind != Excitation::Kind::Record || start < excitation.record.duration(), "start",
+          fmt::format("{} s is at or past the end of the motion, which is {} s long", start,
+                      excitation.record.duration()));
   require(finite_pos(output_dt), "output_dt", "must be positive, s");
   require(std::isfinite(vtk_dt) && vtk_dt >= 0.0, "vtk_dt", "must be >= 0 s (0 = off)");
   require(std::isfinite(pressure_series_dt) && pressure_series_dt >= 0.0, "pressure_series_dt",

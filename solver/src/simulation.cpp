@@ -22,8 +22,32 @@ namespace slosh::solver {
 using detail::Bookkeeping;
 using detail::Sim;
 
+namespace {
+
+std::size_t physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : 0;
+}
+
+/// Refuses, before any particle is placed, a spacing whose liquid alone could not fit in memory: the
+/// lattice holds about V / dx^dim liquid particles (counting 1e13 of them would take hours), each of at
+/// least 100 bytes (estimate() counts ~200).
+void check_liquid_estimate(const SimulationConfig& c) {
+  const double liquid = c.dim == 2 ? 2.0 * c.tank.half_extent_x() * c.fill / (c.dx * c.dx)
+                                   : c.tank.base_area() * c.fill / (c.dx * c.dx * c.dx);
+  const double bytes = 100.0 * liquid, physical = static_cast<double>(physical_memory_bytes());
+  if (physical > 0.0 && bytes > c.max_memory_fraction * physical)
+    throw InputError(fmt::format(
+        "dx: {} m would place about {:.3g} liquid particles, at least {:.3g} GB, more than {:.0f} % of this "
+        "machine's {:.1f} GB of memory; use a larger dx",
+        c.dx, liquid, bytes / 1e9, 100.0 * c.max_memory_fraction, physical / 1e9));
+}
+
+}  // namespace
+
 ParticleCounts count_particles(const SimulationConfig& config) {
   config.validate();
+  check_liquid_estimate(config);
   const auto m = detail::tank_model(config);
   ParticleCounts c;
   auto fl = [&](const auto&) { ++c.fluid; };
@@ -53,9 +77,7 @@ MemoryEstimate estimate(const SimulationConfig& config) {
       e.particles.fluid * liquid + e.particles.boundary * boundary + static_cast<std::size_t>(cells) * 12;
   e.bytes_per_particle =
       static_cast<double>(e.bytes) / static_cast<double>(std::max<std::size_t>(1, e.particles.total()));
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  e.physical_bytes =
-      pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page) : 0;
+  e.physical_bytes = physical_memory_bytes();
   return e;
 }
 

@@ -35,6 +35,14 @@ TEST_CASE("tank spec: bad input is rejected with the key named") {
   }
 }
 
+TEST_CASE("tank spec: sizes outside 1 mm .. 1 km are typos, not tanks") {
+  CHECK_THROWS_WITH_AS(Tank::parse("box:L=1e-300,B=3,H=3"),
+                       "tank 'box:L=1e-300,B=3,H=3': L = 1e-300 m is outside 0.001 to 1000 m", InputError);
+  CHECK_THROWS_WITH_AS(Tank::parse("cylinder:R=1e300,H=3"),
+                       "tank 'cylinder:R=1e+300,H=3': R = 1e+300 m is outside 0.001 to 1000 m", InputError);
+  CHECK_NOTHROW(Tank::parse("box:L=0.001,B=1000,H=1"));
+}
+
 TEST_CASE("tank fill: at or above the roof is rejected") {
   const Tank b = Tank::parse("box:L=3,B=3,H=3");
   CHECK_NOTHROW(b.validate_fill(2.85));

@@ -3,7 +3,7 @@
 # failures (2D free decay at D/L = 0.67, 3D free decay, 3D hydrostatic) are compiled only with
 # CMAKE_CXX_FLAGS=-DSLOSH_KNOWN_FAILING_TESTS (see the sources).
 slosh_add_test(solver_unit SOURCES test_kernel.cpp test_neighbours.cpp test_geometry.cpp test_determinism.cpp
-               test_options.cpp
+               test_options.cpp test_bad_config.cpp
                LIBS slosh::solver LABEL unit)
 target_include_directories(solver_unit PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp test_precision.cpp test_harmonic.cpp

@@ -43,15 +43,24 @@ struct Tank {
     return s;
   }
 
+  /// Sizes accepted, m: from a 1 mm model to a 1 km reservoir; anything outside is a typo in units.
+  static constexpr double kMinSize = 1e-3, kMaxSize = 1e3;
+
   void validate() const {
     for (double v : {length, width, radius, height})
       if (!std::isfinite(v)) throw InputError(fmt::format("tank '{}': sizes must be finite numbers", spec()));
-    if (!(height > 0.0)) throw InputError(fmt::format("tank '{}': H must be positive", spec()));
+    auto check = [&](const char* key, double v) {
+      if (!(v > 0.0)) throw InputError(fmt::format("tank '{}': {} must be positive", spec(), key));
+      if (v < kMinSize || v > kMaxSize)
+        throw InputError(
+            fmt::format("tank '{}': {} = {} m is outside {} to {} m", spec(), key, v, kMinSize, kMaxSize));
+    };
+    check("H", height);
     if (is_box()) {
-      if (!(length > 0.0)) throw InputError(fmt::format("tank '{}': L must be positive", spec()));
-      if (!(width > 0.0)) throw InputError(fmt::format("tank '{}': B must be positive", spec()));
-    } else if (!(radius > 0.0)) {
-      throw InputError(fmt::format("tank '{}': R must be positive", spec()));
+      check("L", length);
+      check("B", width);
+    } else {
+      check("R", radius);
     }
   }
 
