@@ -174,7 +174,7 @@ TaskGraph TaskGraph::select(const std::string& pattern) const {
 
 Context::Context(const TaskGraph& graph, std::size_t index, const RunOptions& options, ProgressSink& sink,
                  std::string input_hash, int threads, const std::map<std::string, json>* dep_outputs,
-                 const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states)
+                 const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states, bool beside)
     : graph_(graph),
       index_(index),
       options_(options),
@@ -182,13 +182,15 @@ Context::Context(const TaskGraph& graph, std::size_t index, const RunOptions& op
       hash_(std::move(input_hash)),
       threads_(threads),
       dep_outputs_(dep_outputs),
-      dep_states_(dep_states) {}
+      dep_states_(dep_states),
+      beside_(beside) {}
 
 const std::string& Context::id() const { return graph_.task(index_).id; }
 const json& Context::inputs() const { return graph_.task(index_).inputs; }
 const fs::path& Context::out_dir() const { return options_.out_dir; }
 bool Context::cancelled() const { return options_.cancel && options_.cancel->load(); }
 std::atomic<bool>* Context::cancel_flag() const { return options_.cancel; }
+bool Context::force() const { return options_.force; }
 
 const json& Context::upstream(const std::string& dep_id) const {
   auto it = dep_outputs_->find(dep_id);
@@ -215,8 +217,13 @@ void Context::progress(double done, double total, const std::string& unit) const
 }
 void Context::warn(const std::string& message) const { sink_.warning(id(), message); }
 
+std::string partial_name(const std::string& rel) {
+  const fs::path p(rel);
+  return (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
+}
+
 fs::path Context::path(const std::string& rel) const {
-  fs::path p = options_.out_dir / rel;
+  fs::path p = options_.out_dir / (beside_ ? partial_name(rel) : rel);
   if (p.has_parent_path()) fs::create_directories(p.parent_path());
   return p;
 }

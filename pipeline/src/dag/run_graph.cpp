@@ -83,6 +83,13 @@ bool reusable(const json& stamp, const std::string& hash, const fs::path& out_di
   return true;
 }
 
+// The stamp's outputs are good (not from a degraded run) and its files still have their recorded sizes.
+bool intact_good(const std::optional<json>& stamp, const fs::path& out_dir) {
+  if (!stamp || stamp->value("status", "") != "done") return false;
+  if (stamp->value("outputs", json::object()).value("degraded", false)) return false;
+  return reusable(*stamp, stamp->value("input_hash", ""), out_dir);
+}
+
 json result_json(const TaskResult& r, const std::string& digest, const json& files) {
   return {{"id", r.id},
           {"kind", r.kind},
@@ -118,10 +125,12 @@ class GraphRun {
     std::map<std::string, std::pair<TaskStatus, std::string>> dep_state;
     json dep_hashes = json::object();
     std::string blocker;
+    bool degraded = false;  // a dependency failed or itself ran degraded
     {
       std::lock_guard lk(mu_);
       for (std::size_t d : g_.dep_indices(i)) {
         const TaskResult& r = results_[d];
+        degraded = degraded || !succeeded(r.status) || r.outputs.value("degraded", false);
         dep_state[r.id] = {r.status, r.error};
         dep_out[r.id] = succeeded(r.status) ? r.outputs : json::object();
         dep_hashes[r.id] = succeeded(r.status) ? digests_[d] : to_string(r.status) + ": " + r.error;
@@ -135,6 +144,7 @@ class GraphRun {
     std::string digest;
     json files = json::object();
     const fs::path stamp_path = o_.out_dir / ".tasks" / stamp_name(t.id);
+    bool beside = false;
     if (o_.cancel && o_.cancel->load()) {
       res.status = TaskStatus::Cancelled;
       res.error = "not started: run interrupted";
@@ -151,7 +161,9 @@ class GraphRun {
       digest = st->value("output_digest", "");
       files = st->value("files", json::object());
     } else {
-      execute(t, i, threads, res, dep_out, dep_state, digest, files);
+      degraded = degraded && t.runs_after_failure;
+      beside = degraded && intact_good(read_json(stamp_path), o_.out_dir);
+      execute(t, i, threads, res, dep_out, dep_state, digest, files, degraded, beside);
     }
     if (res.status != TaskStatus::Reused)
       sink_.task_finished(t.id, res.status, res.seconds, res.error);
@@ -161,7 +173,7 @@ class GraphRun {
     results_[i] = res;
     digests_[i] = digest;
     const json entry = result_json(res, digest, files);
-    if (res.status == TaskStatus::Done) write_text_atomic(stamp_path, entry.dump(1));
+    if (res.status == TaskStatus::Done && !beside) write_text_atomic(stamp_path, entry.dump(1));
     manifest_tasks_[t.id] = entry;
     write_manifest_locked();
   }
@@ -176,14 +188,20 @@ class GraphRun {
   void execute(const Task& t, std::size_t i, int threads, TaskResult& res,
                const std::map<std::string, json>& dep_out,
                const std::map<std::string, std::pair<TaskStatus, std::string>>& dep_state,
-               std::string& digest, json& files) {
+               std::string& digest, json& files, bool degraded, bool beside) {
     sink_.task_started(t.id, t.kind);
     res.start = utc_now();
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      Context ctx(g_, i, o_, sink_, res.input_hash, threads, &dep_out, &dep_state);
+      Context ctx(g_, i, o_, sink_, res.input_hash, threads, &dep_out, &dep_state, beside);
       res.outputs = t.run(ctx);
       if (!res.outputs.is_object()) res.outputs = json{{"value", res.outputs}};
+      if (degraded) res.outputs["degraded"] = true;
+      if (beside) {
+        res.outputs["beside"] = true;
+        if (res.outputs.contains("files"))
+          for (auto& f : res.outputs["files"]) f = partial_name(f.get<std::string>());
+      }
       std::string missing;
       files = describe_files(o_.out_dir, res.outputs, missing);
       if (!missing.empty()) throw std::runtime_error("declared output '" + missing + "' was not written");
@@ -212,7 +230,10 @@ class GraphRun {
     try {
       write_text_atomic(o_.out_dir / o_.manifest_name, m.dump(1));
     } catch (const std::exception& e) {
-      sink_.warning("manifest", e.what());
+      // Once: a read-only OUT fails the same way after every task.
+      if (!manifest_warned_)
+        sink_.warning("manifest", std::string(e.what()) + " (the manifest is not updated)");
+      manifest_warned_ = true;
     }
   }
 
@@ -224,6 +245,7 @@ class GraphRun {
   std::vector<TaskResult> results_;
   std::vector<std::string> digests_;
   json manifest_tasks_ = json::object();
+  bool manifest_warned_ = false;
 };
 
 }  // namespace

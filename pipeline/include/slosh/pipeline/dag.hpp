@@ -34,6 +34,11 @@
 //   "skipped" (error names the failed dependency) unless they set `runs_after_failure` (tables, reports),
 //   in which case they run and see the failure through ctx.dep_status()/ctx.dep_error(). Independent tasks
 //   go on. Failed and skipped tasks are retried on the next run.
+// - Degraded runs: a task with `runs_after_failure` whose dependency failed, or produced degraded outputs
+//   itself, runs degraded; its outputs get "degraded": true. If its last stamp holds good (not degraded)
+//   outputs whose files are intact, it writes beside them instead (ctx.path() maps a.md to a.partial.md,
+//   the outputs' "files" name the partial files, "beside": true) and no stamp is written: a failing run
+//   never overwrites the last good tables and report.
 // - Cancellation: RunOptions::cancel (e.g. set by a SIGINT handler) stops new tasks from starting
 //   ("cancelled"); running tasks should poll ctx.cancelled() (the SPH stage passes it to the solver, which
 //   writes a checkpoint). A task that returns after cancellation has been requested is recorded normally; a
@@ -111,7 +116,7 @@ class Context {
  public:
   Context(const TaskGraph& graph, std::size_t index, const RunOptions& options, ProgressSink& sink,
           std::string input_hash, int threads, const std::map<std::string, json>* dep_outputs,
-          const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states);
+          const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states, bool beside = false);
 
   const std::string& id() const;
   /// The task's own `inputs` (as hashed).
@@ -123,13 +128,16 @@ class Context {
   int threads() const { return threads_; }
   bool cancelled() const;
   std::atomic<bool>* cancel_flag() const;
+  /// RunOptions::force: the task is rerun on request, so it must not resume saved work (a checkpoint).
+  bool force() const;
   /// Outputs of dependency `dep_id` (empty object if it failed or was skipped).
   const json& upstream(const std::string& dep_id) const;
   TaskStatus dep_status(const std::string& dep_id) const;
   std::string dep_error(const std::string& dep_id) const;
   void progress(double done, double total, const std::string& unit = "s") const;
   void warn(const std::string& message) const;
-  /// out_dir()/rel, with parent folders created.
+  /// out_dir()/rel, with parent folders created; out_dir()/partial_name(rel) when the task writes beside
+  /// its last good outputs (see "Degraded runs" above).
   std::filesystem::path path(const std::string& rel) const;
   /// Writes out_dir()/rel atomically.
   void write_text(const std::string& rel, const std::string& text) const;
@@ -143,7 +151,11 @@ class Context {
   int threads_;
   const std::map<std::string, json>* dep_outputs_;
   const std::map<std::string, std::pair<TaskStatus, std::string>>* dep_states_;
+  bool beside_ = false;
 };
+
+/// "tables/table1.md" -> "tables/table1.partial.md": where a degraded run writes beside a good file.
+std::string partial_name(const std::string& rel);
 
 struct Task {
   std::string id{};                 ///< unique, file-name safe ("sph/box-67-kobe")
