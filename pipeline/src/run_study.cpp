@@ -118,19 +118,34 @@ void print_summary(const RunSummary& s, const fs::path& out, bool quiet) {
     if (t.status == TaskStatus::Failed ||
         (!quiet && t.status == TaskStatus::Cancelled && t.error.rfind("not started", 0) != 0))
       std::fprintf(stderr, "  %s %s: %s\n", to_string(t.status).c_str(), t.id.c_str(), t.error.c_str());
-  std::fprintf(stderr, "  report: %s\n", (out / "report.html").string().c_str());
+  // The report this run wrote, if any (none when interrupted before it, or outside --only).
+  for (const auto& t : s.tasks) {
+    if (t.id != "report" || !succeeded(t.status) || !t.outputs.contains("files")) continue;
+    const fs::path written = out / t.outputs["files"][0].get<std::string>();
+    if (t.outputs.value("beside", false))
+      std::fprintf(stderr, "  report: %s (incomplete; the last complete one, %s, is kept)\n",
+                   written.string().c_str(), (out / "report.html").string().c_str());
+    else
+      std::fprintf(stderr, "  report: %s\n", written.string().c_str());
+  }
 }
 
 }  // namespace
 
 int run_study(const StudyRunOptions& o) {
   const fs::path file = o.study_file.empty() ? bundled_study(o.argv0) : o.study_file;
-  const Study st = parse_study(file, {.preset = o.preset, .overrides = o.overrides});
+  // The bundled study's [solver] section is the paper's settings; it runs with the default preset as if
+  // --preset quick were given (README), so that `slosh study` takes half an hour, not days.
+  std::optional<std::string> preset = o.preset;
+  if (!preset && o.study_file.empty()) preset = kDefaultPreset;
+  const Study st = parse_study(file, {.preset = preset, .overrides = o.overrides});
   const int threads =
       o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int slots = std::min(st.solver.concurrent_cases, threads);
   const fs::path verify = o.verify_json.empty() ? o.out_dir / "verify.json" : o.verify_json;
   TaskGraph g = build_study_graph(st, o.records_dirs, verify, threads);
+  detail::preflight_motions({st, o.records_dirs, verify, threads});
+  detail::preflight_sph(st);
   if (!o.only.empty()) {
     g = g.select(o.only);
     if (g.size() == 0) throw InputError(fmt::format("--only '{}' matches no task", o.only));

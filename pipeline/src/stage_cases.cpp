@@ -75,23 +75,33 @@ solver::SimulationConfig base_config(const Tank& tank, double fill, const Solver
   return c;
 }
 
-// Runs the solver in `rel_dir`, resuming from a checkpoint written for the same input hash.
+// Runs the solver in `rel_dir`, resuming from a checkpoint written for the same input hash; from scratch
+// under --force, or when the files beside the checkpoint no longer match it (a damaged case).
 solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const std::string& rel_dir) {
   const fs::path dir = c.out_dir() / rel_dir;
   fs::create_directories(dir);
   const fs::path stamp = dir / "inputs_hash.txt";
   std::error_code ec;
   const bool same = fs::exists(stamp, ec) && read_text_file(stamp) == c.input_hash();
-  cfg.resume = same && fs::exists(dir / "checkpoint.bin", ec);
-  if (!same) {
+  cfg.resume = !c.force() && same && fs::exists(dir / "checkpoint.bin", ec);
+  if (!cfg.resume) {
     fs::remove(dir / "checkpoint.bin", ec);
     write_text_atomic(stamp, c.input_hash());
   }
   cfg.out_dir = dir;
   cfg.threads = c.threads();
   cfg.validate();
-  const auto summary = solver::run_simulation(
-      cfg, [&](const solver::Progress& p) { c.progress(p.t, p.duration, "s"); }, c.cancel_flag());
+  const auto progress = [&](const solver::Progress& p) { c.progress(p.t, p.duration, "s"); };
+  solver::RunSummary summary;
+  try {
+    summary = solver::run_simulation(cfg, progress, c.cancel_flag());
+  } catch (const InputError& e) {
+    if (!cfg.resume) throw;
+    c.warn(fmt::format("cannot resume from {}: {}; starting the case again from t = 0", rel_dir, e.what()));
+    fs::remove(dir / "checkpoint.bin", ec);
+    cfg.resume = false;
+    summary = solver::run_simulation(cfg, progress, c.cancel_flag());
+  }
   if (summary.status == solver::RunStatus::Interrupted)
     throw CancelledError(
         fmt::format("interrupted at t = {:.2f} s of {:.2f} s; checkpoint written, the next run resumes",
@@ -325,6 +335,49 @@ json sph_plan(const Study& st) {
     out.push_back({{"case", k.id()}, {"fluid", n.fluid}, {"boundary", n.boundary}, {"dt_estimate_s", dt}});
   }
   return out;
+}
+
+namespace {
+
+/// The study key behind a solver field named in a SimulationConfig::validate() message ("coefh: ...").
+std::string study_key(const std::string& field, bool free_decay) {
+  if (field == "fill") return "fills.cases";
+  if (field == "initial_tilt") return "periods.free_decay_amplitude";
+  if (field == "duration") return free_decay ? "periods.free_decay_duration" : "solver.window";
+  return "solver." + field;
+}
+
+void check_config(const Study& st, const solver::SimulationConfig& cfg, const std::string& what,
+                  bool free_decay) {
+  try {
+    cfg.validate();
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    const auto colon = msg.find(": ");
+    const std::string field = msg.substr(0, std::min(colon, msg.size()));
+    const bool named = colon != std::string::npos &&
+                       field.find_first_not_of("abcdefghijklmnopqrstuvwxyz_") == std::string::npos;
+    if (!named) throw InputError(fmt::format("{}: {} ({})", st.file.filename().string(), msg, what));
+    throw InputError(
+        fmt::format("{}: {} ({})", st.at_key(study_key(field, free_decay)), msg.substr(colon + 2), what));
+  }
+}
+
+}  // namespace
+
+void preflight_sph(const Study& st) {
+  for (const auto& k : study_cases(st))
+    check_config(st, base_config(st.tank(k.tank).tank, k.fill, st.solver), "case " + k.id(), false);
+  for (const auto& t : st.tanks)
+    for (double f : st.periods.sph_free_decay ? st.period_fills
+                    : st.periods.damping_check&&& t == &st.tanks.front()
+                        ? std::vector<double>{st.case_fills.front()}
+                        : std::vector<double>{}) {
+      auto cfg = base_config(t.tank, f, st.solver);
+      cfg.initial_tilt = st.periods.free_decay_amplitude;
+      cfg.duration = st.periods.free_decay_duration;
+      check_config(st, cfg, fmt::format("free decay of tank '{}' at {} m", t.name, f), true);
+    }
 }
 
 }  // namespace slosh::pipeline::detail

@@ -200,4 +200,55 @@ void add_motion_tasks(TaskGraph& g, const StageEnv& env) {
   }
 }
 
+namespace {
+
+/// The motion as the motion stage would start from it (before processing, which keeps dt and length).
+TimeSeries preflight_series(const MotionSpec& m, const StageEnv& env, const std::string& w) {
+  const fs::path p = m.file.empty() ? fs::path() : find_record(m, env);
+  try {
+    if (p.empty()) return spectra::synthesize(to_params(m.synth ? *m.synth : *m.fallback));
+    spectra::ReadOptions ro;
+    if (!m.units.empty()) ro.units = parse_accel_unit(m.units);
+    return spectra::read_record(p, ro).accel;
+  } catch (const InputError& e) {
+    throw InputError(
+        fmt::format("{}: {}{}", w, p.empty() ? (m.synth ? "synth: " : "fallback.synth: ") : "", e.what()));
+  }
+}
+
+}  // namespace
+
+void preflight_motions(const StageEnv& env) {
+  const Study& st = env.study;
+  const ProcessingSettings& ps = st.processing;
+  for (const auto& m : st.motions) {
+    const std::string w = fmt::format("{}:{}: [[motion]] '{}'", st.file.filename().string(), m.line, m.name);
+    const TimeSeries a = preflight_series(m, env, w);
+    if (ps.scale_pga != "none" && !(a.peak_abs() > 0.0))
+      throw InputError(fmt::format("{}: the record is all zeros; {} cannot scale it", w,
+                                   st.at_key("processing.scale_pga")));
+    if (ps.filter_low_hz > 0 || ps.filter_high_hz > 0) {
+      spectra::ButterworthOptions bo;
+      bo.order = ps.filter_order;
+      bo.f_low = ps.filter_low_hz;
+      bo.f_high = ps.filter_high_hz;
+      try {
+        bo.validate(a.dt);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: {} (motion '{}', dt = {} s)", st.at_key("processing.filter_low_hz"),
+                                     e.what(), m.name, a.dt));
+      }
+    }
+    spectra::SpectrumOptions so;
+    so.periods = spectra::parse_periods(ps.spectrum_periods);
+    so.dampings = {ps.spectrum_damping};
+    so.validate(a, fmt::format("{} = \"{}\" for motion '{}'", st.at_key("processing.spectrum_periods"),
+                               ps.spectrum_periods, m.name));
+    if (st.solver.window_start != "auto" && !(std::stod(st.solver.window_start) < a.duration()))
+      throw InputError(fmt::format("{}: {} s is past the end of motion '{}' ({} s long)",
+                                   st.at_key("solver.window_start"), st.solver.window_start, m.name,
+                                   a.duration()));
+  }
+}
+
 }  // namespace slosh::pipeline::detail

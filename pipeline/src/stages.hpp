@@ -43,6 +43,13 @@ void add_report_task(TaskGraph& g, const StageEnv& env);
 /// Per case: particle counts and a time-step estimate (for the ETA printed before a run).
 json sph_plan(const Study& st);
 
+/// What the stages would reject, checked before anything runs (and by --dry-run). Motions: each record
+/// reads, the filter suits its sampling, every spectrum period lies in the record's range, the window
+/// starts inside it. SPH: every case's and free-decay run's solver configuration. Errors name the study
+/// file, line and key.
+void preflight_motions(const StageEnv& env);
+void preflight_sph(const Study& st);
+
 /// A numeric CSV with '#' comment lines and one header row; columns by name.
 struct Csv {
   std::vector<std::string> header;

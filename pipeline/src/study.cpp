@@ -37,6 +37,7 @@ void parse_tanks(Study& s, const toml::node& n, const std::filesystem::path& fil
     const std::string w0 = at(file, item.source());
     if (!t) throw InputError(w0 + ": [[tank]] entries must be tables");
     TankSpec ts;
+    ts.line = item.source().begin.line;
     for (const auto& [k, v] : *t) {
       const std::string key(k.str());
       const std::string w = at(file, k.source()) + ": tank." + key;
@@ -117,6 +118,10 @@ void parse_section(Study& s, const std::string& section, const toml::node& n,
       throw InputError(fmt::format("{}: unknown key '{}' in [{}{}]", at(file, k.source()), k.str(),
                                    origin_prefix, section));
     f->set(s, v, at(file, k.source()) + ": " + key);
+    s.origins[key] = at(file, k.source());
+    if (!origin_prefix.empty())
+      s.applied.push_back(
+          fmt::format("{} = {} ({}, [{}{}])", key, f->get(s), at(file, k.source()), origin_prefix, section));
   }
 }
 
@@ -143,6 +148,39 @@ void parse_file_presets(Study& s, const toml::table& presets, const std::filesys
   }
 }
 
+/// The built-in preset, then the file's [presets.NAME] on top. A preset given on the command line
+/// overrides the file's values; the default preset only fills in what the file leaves unset.
+void apply_presets(Study& s, const toml::table* file_presets, const std::filesystem::path& file,
+                   const StudyOptions& options) {
+  const bool explicit_preset = options.preset.has_value();
+  bool known = false;
+  for (const auto& p : builtin_presets()) {
+    if (p.name != s.preset) continue;
+    known = true;
+    for (const auto& [key, value] : p.settings) {
+      const auto it = s.origins.find(key);
+      if (!explicit_preset && it != s.origins.end()) {
+        s.applied.push_back(
+            fmt::format("{} = {} ({}; kept over preset {}'s {}: give --preset {} to apply it)", key,
+                        detail::find_field(key)->get(s), it->second, p.name, value, p.name));
+        continue;
+      }
+      apply_override(s, key + "=" + value, "preset " + p.name);
+    }
+  }
+  if (file_presets) {
+    if (file_presets->contains(s.preset)) known = true;
+    parse_file_presets(s, *file_presets, file, s.preset);
+  }
+  if (!known) {
+    std::string names;
+    for (const auto& p : builtin_presets()) names += (names.empty() ? "" : ", ") + p.name;
+    if (file_presets)
+      for (const auto& [name, node] : *file_presets) names += ", " + std::string(name.str());
+    throw InputError(fmt::format("unknown preset '{}' (known: {})", s.preset, names));
+  }
+}
+
 }  // namespace
 
 Study parse_study_text(const std::string& text, const std::filesystem::path& file,
@@ -155,7 +193,7 @@ Study parse_study_text(const std::string& text, const std::filesystem::path& fil
   }
   Study s;
   s.file = file;
-  s.preset = options.preset;
+  s.preset = options.preset.value_or(kDefaultPreset);
   const toml::table* file_presets = nullptr;
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
@@ -175,37 +213,17 @@ Study parse_study_text(const std::string& text, const std::filesystem::path& fil
       parse_section(s, key, v, file);
     }
   }
-  // Preset: the built-in one, then the file's [presets.NAME] on top; then the command line.
-  bool known = false;
-  for (const auto& p : builtin_presets()) {
-    if (p.name != options.preset) continue;
-    known = true;
-    for (const auto& [key, value] : p.settings) apply_override(s, key + "=" + value, "preset " + p.name);
-  }
-  if (file_presets) {
-    if (file_presets->contains(options.preset)) known = true;
-    parse_file_presets(s, *file_presets, file, options.preset);
-  }
-  if (!known) {
-    std::string names;
-    for (const auto& p : builtin_presets()) names += (names.empty() ? "" : ", ") + p.name;
-    if (file_presets)
-      for (const auto& [name, node] : *file_presets) names += ", " + std::string(name.str());
-    throw InputError(fmt::format("unknown preset '{}' (known: {})", options.preset, names));
-  }
+  // The file as written must be valid on its own: a value a preset replaces is still checked.
+  s.validate();
+  apply_presets(s, file_presets, file, options);
   for (const auto& o : options.overrides) apply_override(s, o, "--set");
-  try {
-    s.validate();
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", file.filename().string(), e.what()));
-  }
+  s.validate();
   return s;
 }
 
 Study parse_study(const std::filesystem::path& file, const StudyOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw InputError(file.string() + ": study file not found");
-  return parse_study_text(read_text_file(file), file, options);
+  // A study file is a few kB; 16 MiB bounds what a wrong path (a log, a record) can make us read.
+  return parse_study_text(read_text_file(file, 16u << 20), file, options);
 }
 
 void apply_override(Study& s, const std::string& assignment, const std::string& origin) {
@@ -249,7 +267,11 @@ void apply_override(Study& s, const std::string& assignment, const std::string& 
     auto it = std::find_if(s.tanks.begin(), s.tanks.end(), [&](const TankSpec& t) { return t.name == name; });
     if (it == s.tanks.end()) throw InputError(where + ": no tank named '" + name + "'");
     it->spec = detail::as_string(node, where);
-    it->tank = Tank::parse(it->spec);
+    try {
+      it->tank = Tank::parse(it->spec);
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());
+    }
   } else {
     const auto* f = detail::find_field(key);
     if (!f)
@@ -257,8 +279,18 @@ void apply_override(Study& s, const std::string& assignment, const std::string& 
           "{}: unknown setting '{}' (keys: study.*, fills.cases, fills.periods, processing.*, analytic.*, "
           "solver.*, periods.*, outputs.plots, motion.NAME.*, tank.NAME.spec; see data/studies/paper.toml)",
           origin, key));
+    const std::string before = f->get(s);
     f->set(s, node, where);
+    const auto it = s.origins.find(key);
+    const std::string was =
+        f->get(s) == before
+            ? "unchanged"
+            : fmt::format("was {}{}", before, it == s.origins.end() ? " (default)" : ", " + it->second);
+    s.origins[key] = origin;
+    s.applied.push_back(fmt::format("{} = {} ({}; {})", key, f->get(s), origin, was));
+    return;
   }
+  s.origins[key] = origin;
   s.applied.push_back(fmt::format("{} = {} ({})", key, value, origin));
 }
 

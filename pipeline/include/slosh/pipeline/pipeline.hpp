@@ -9,6 +9,7 @@
 //   int rc = slosh::pipeline::run_study(o);   // 0 when every task succeeded
 #include <atomic>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,8 @@
 namespace slosh::pipeline {
 
 struct StudyRunOptions {
-  std::filesystem::path study_file;  ///< "" = the bundled data/studies/paper.toml
-  std::string preset = "quick";
+  std::filesystem::path study_file;    ///< "" = the bundled data/studies/paper.toml
+  std::optional<std::string> preset;   ///< --preset (see StudyOptions::preset); the bundled study: quick
   std::vector<std::string> overrides;  ///< --set KEY=VALUE
   std::filesystem::path out_dir = "study-out";
   std::vector<std::filesystem::path> records_dirs;  ///< --records DIR

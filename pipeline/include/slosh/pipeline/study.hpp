@@ -19,6 +19,7 @@
 //   [solver]
 //   dx = 0.15
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +60,8 @@ struct TankSpec {
   std::string name;   ///< "rect"
   std::string label;  ///< "rectangular"
   Tank tank;
-  std::string spec;  ///< the spec string as given
+  std::string spec;      ///< the spec string as given
+  std::size_t line = 0;  ///< line in the study file (for errors)
 };
 
 struct ProcessingSettings {
@@ -128,12 +130,21 @@ struct Study {
   SolverSettings solver;
   PeriodSettings periods;
   OutputSettings outputs;
-  std::string preset = "quick";                            ///< the preset applied
-  std::vector<std::string> applied;                        ///< "solver.dx = 0.15 (preset quick)", in order
+  std::string preset = "quick";  ///< the preset applied
+  /// What the preset, the file's [presets.NAME] and --set changed, in order: "solver.dx = 0.2 (preset
+  /// quick; was 0.05, paper.toml:67)", and the preset values a study file's own value kept out.
+  std::vector<std::string> applied;
   nlohmann::json preset_notes = nlohmann::json::object();  ///< [presets.NAME] notes = "..." per preset
+  /// Where each setting that is not a default came from: "paper.toml:67", "preset quick", "--set".
+  std::map<std::string, std::string> origins;
 
-  /// Throws InputError naming the setting.
+  /// "paper.toml:67: solver.dx" (or "--set: solver.dx", "paper.toml: solver.dx (default)"): how an error
+  /// about `key` starts.
+  std::string at_key(const std::string& key) const;
+  /// Throws InputError naming the file, line and key.
   void validate() const;
+  /// The scalar settings alone (part of validate()).
+  void validate_settings() const;
   /// All settings as JSON (the canonical inputs recorded in the manifest and the report).
   nlohmann::json settings_json() const;
   const TankSpec& tank(const std::string& name) const;
@@ -152,8 +163,13 @@ struct Preset {
 /// quick, paper, smoke (see presets.cpp for the measured numbers behind them).
 std::vector<Preset> builtin_presets();
 
+/// The preset applied when none is given.
+inline constexpr const char* kDefaultPreset = "quick";
+
 struct StudyOptions {
-  std::string preset = "quick";
+  /// Given (--preset on the command line): the preset's values override the study file's. Not given: the
+  /// default preset fills in only what the study file leaves unset (a value written in the file wins).
+  std::optional<std::string> preset{};
   std::vector<std::string> overrides{};  ///< "solver.dx=0.1", "motion.kobe.file=x.AT2", applied last
 };
 
