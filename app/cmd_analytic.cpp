@@ -38,7 +38,7 @@ Motion load_motion(const MotionArgs& a) {
   if (!a.units.empty()) ro.units = parse_accel_unit(a.units);
   Motion m{spectra::read_record(a.motion, ro), 1.0, "none"};
   if (!a.scale_pga.empty()) {
-    m.factor = spectra::scale_to_pga(m.record.accel, parse_acceleration(a.scale_pga));
+    m.factor = spectra::scale_to_pga(m.record.accel, target_pga(a.scale_pga));
     m.scale = fmt::format("PGA scaled to {} (factor {:.6g})", a.scale_pga, m.factor);
   }
   return m;

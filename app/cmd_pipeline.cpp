@@ -1,25 +1,11 @@
 // `slosh study`: the whole study as one command (slosh::pipeline).
-#include <csignal>
 #include <cstdio>
+#include <memory>
 
 #include "commands.hpp"
 #include "slosh/pipeline/pipeline.hpp"
 
 namespace slosh::app {
-
-namespace {
-
-// The one process-wide flag a signal handler may touch (async-signal-safe: a lock-free atomic store). It is
-// the cancel flag of the run: the SPH solver polls it, writes a checkpoint and stops; the runner starts no
-// new task. A second Ctrl-C kills at once (default action restored).
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_sigint(int) {
-  g_interrupted.store(true);
-  std::signal(SIGINT, SIG_DFL);
-}
-
-}  // namespace
 
 void add_pipeline_commands(CLI::App& app) {
   auto* cmd =
@@ -39,8 +25,12 @@ void add_pipeline_commands(CLI::App& app) {
       "tables/,\n"
       "plots/, report.html. Exit code: 0 all done, 1 a task failed, 2 bad input, 130 interrupted.");
   cmd->add_option("file", opt->study_file, "Study file (TOML); default: the bundled data/studies/paper.toml");
-  cmd->add_option("--preset,-p", opt->preset,
-                  "quick (default: all 16 cases in <= 45 min on 2 cores) | paper | smoke");
+  auto preset = std::make_shared<std::string>();
+  auto* preset_opt = cmd->add_option(
+      "--preset,-p", *preset,
+      "quick (default: all 16 cases in <= 45 min on 2 cores) | paper | smoke. Given here, the preset "
+      "overrides the study file's values; left out, a value the study file gives wins over the default "
+      "preset's (the bundled study always runs with quick unless another preset is given)");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default study-out)");
   cmd->add_option("--records,-r", opt->records_dirs, "Folder to look for record files in (repeatable)");
   cmd->add_option("--only", opt->only,
@@ -53,14 +43,14 @@ void add_pipeline_commands(CLI::App& app) {
   cmd->add_flag("--force", opt->force, "Rerun every task, ignoring finished work");
   cmd->add_flag("--quiet,-q", opt->quiet, "Only warnings, failures and the final summary");
   cmd->add_flag("--dry-run", opt->dry_run, "Print the plan (task ids, SPH estimate) without running");
-  cmd->callback([opt, &app]() {
-    (void)app;
-    opt->cancel = &g_interrupted;
-    std::signal(SIGINT, on_sigint);
-    std::signal(SIGTERM, on_sigint);
-    const int rc = pipeline::run_study(*opt);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+  cmd->callback([opt, preset, preset_opt]() {
+    if (preset_opt->count() > 0) opt->preset = *preset;
+    opt->cancel = &interrupt_flag();
+    int rc = 0;
+    {
+      InterruptScope on_signal;
+      rc = pipeline::run_study(*opt);
+    }
     if (rc != 0) throw CLI::RuntimeError(rc);
   });
 }

@@ -2,6 +2,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -20,8 +21,38 @@ namespace {
 struct SimulateArgs {
   solver::SimulationConfig cfg;
   std::string tank = "box:L=3,B=3,H=3", motion, scale_pga, pressure_times;
-  bool count_only = false, paper_counts = false;
+  bool count_only = false, paper_counts = false, force = false;
 };
+
+namespace fs = std::filesystem;
+
+/// The files a run writes into its folder (solver/src/run_files.cpp), the ones --force removes first.
+bool is_run_file(const fs::path& p) {
+  const std::string n = p.filename().string();
+  return n == "probes.csv" || n == "health.csv" || n == "run.json" || n == "checkpoint.bin" ||
+         n == "pressure_series.csv" || n == "vtk" ||
+         (n.rfind("pressure_t", 0) == 0 && p.extension() == ".csv");
+}
+
+/// An --out folder that already holds a run is refused unless --resume (continue it) or --force (replace
+/// it: its run files are removed first, so nothing of the old run is left mixed with the new one).
+void prepare_out_dir(const SimulateArgs& a) {
+  const fs::path& dir = a.cfg.out_dir;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(fmt::format("--out {}: is a file, not a folder", dir.string()));
+  if (a.cfg.resume || !fs::is_directory(dir, ec)) return;
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (is_run_file(e.path())) old.push_back(e.path());
+  if (old.empty()) return;
+  if (!a.force)
+    throw InputError(
+        fmt::format("--out {}: already holds a run ({}); give --resume to continue it, --force to "
+                    "replace it, or another folder",
+                    dir.string(), old.front().filename().string()));
+  for (const auto& p : old) fs::remove_all(p, ec);
+}
 
 solver::Excitation make_motion(const SimulateArgs& a) {
   if (a.motion == "none" || a.motion.rfind("harmonic:", 0) == 0) {
@@ -32,7 +63,7 @@ solver::Excitation make_motion(const SimulateArgs& a) {
   spectra::Record rec = spectra::read_record(a.motion);
   std::string label = rec.path.filename().string();
   if (!a.scale_pga.empty()) {
-    const double target = parse_acceleration(a.scale_pga);
+    const double target = target_pga(a.scale_pga);
     const double peak = rec.accel.peak_abs();
     if (!(peak > 0.0)) throw InputError(where(a.motion, 0, "record is all zeros; cannot scale to a PGA"));
     for (double& v : rec.accel.values) v *= target / peak;
@@ -96,12 +127,29 @@ void run_simulate(SimulateArgs& a) {
   }
   if (a.motion.empty())
     throw InputError("--motion: required (a record file, 'none' or 'harmonic:a0=0.02g,f=0.4')");
+  std::error_code ec;
+  if (fs::equivalent(a.motion, c.out_dir, ec))
+    throw InputError(
+        fmt::format("--out {}: is the --motion file; give a folder for the run", c.out_dir.string()));
   c.excitation = make_motion(a);
   c.validate();
+  if (c.excitation.kind == solver::Excitation::Kind::Record &&
+      c.start + c.duration > c.excitation.record.duration() + 1e-9)
+    std::fprintf(
+        stderr,
+        "slosh: WARNING: --start %g s + --duration %g s runs past the end of the motion (%g s long): "
+        "the last %g s have no ground motion (free sloshing)\n",
+        c.start, c.duration, c.excitation.record.duration(),
+        c.start + c.duration - c.excitation.record.duration());
+  prepare_out_dir(a);
   double last_print = -1.0;
   solver::ProgressFn progress;
   if (!c.quiet) progress = [&](const solver::Progress& p) { print_progress(p, last_print); };
-  const auto s = solver::run_simulation(c, progress);
+  solver::RunSummary s;
+  {
+    InterruptScope on_signal;  // SIGINT / SIGTERM: the solver writes a checkpoint and returns
+    s = solver::run_simulation(c, progress, &interrupt_flag());
+  }
   if (!c.quiet) std::fprintf(stderr, "\n");
   std::printf(
       "status: %s\nliquid particles: %zu\nboundary particles: %zu\nsteps: %llu\nt_end_s: %.6f\n"
@@ -109,6 +157,14 @@ void run_simulate(SimulateArgs& a) {
       solver::to_string(s.status).c_str(), s.particles.fluid, s.particles.boundary,
       static_cast<unsigned long long>(s.steps), s.t_end, s.wall_s, s.eta_abs_max_m, s.roof_force_max_N,
       s.probes_csv.string().c_str());
+  if (s.status == solver::RunStatus::Interrupted) {
+    std::fprintf(stderr,
+                 "simulate: interrupted at t = %.3f s; checkpoint written, continue with the same command "
+                 "plus --resume\n",
+                 s.t_end);
+    std::fflush(stdout);
+    throw CLI::RuntimeError(130);
+  }
 }
 
 }  // namespace
@@ -177,7 +233,9 @@ void add_solver_commands(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--threads", c.threads, "threads (0 = all cores)")->capture_default_str();
   sub->add_option("--out", c.out_dir, "output folder")->capture_default_str();
-  sub->add_flag("--resume", c.resume, "continue from DIR/checkpoint.bin");
+  auto* resume = sub->add_flag("--resume", c.resume, "continue from DIR/checkpoint.bin");
+  sub->add_flag("--force", args->force, "replace a run already in DIR (its run files are removed first)")
+      ->excludes(resume);
   sub->add_option("--checkpoint-minutes", c.checkpoint_minutes, "wall minutes between checkpoints")
       ->capture_default_str();
   sub->add_flag("--quiet", c.quiet, "no progress line");

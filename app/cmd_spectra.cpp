@@ -1,4 +1,5 @@
 // Subcommands of slosh::spectra: spectrum, fas, record info, motion synth.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -27,17 +28,29 @@ namespace sp = slosh::spectra;
 struct RecordArgs {
   std::string units;
   double dt = 0.0;
+  CLI::Option* dt_option = nullptr;
   void add(CLI::App* c) {
     c->add_option("--units", units, "units of the file's values when the header has none (g, m/s2, cm/s2)");
-    c->add_option("--dt", dt, "sample interval in s (needed for one-column files)");
+    dt_option = c->add_option("--dt", dt, "sample interval in s (needed for one-column files)");
   }
   sp::ReadOptions options() const {
     sp::ReadOptions o;
-    if (!units.empty()) o.units = parse_accel_unit(units);
-    if (dt > 0.0) o.dt = dt;
+    if (!units.empty()) {
+      try {
+        o.units = parse_accel_unit(units);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("--units {}: {}", units, e.what()));
+      }
+    }
+    if (dt_option->count() > 0) o.dt = dt;  // checked by the reader: --dt 0 is an error, not "absent"
     return o;
   }
 };
+
+/// The file behind a --periods @FILE, as an input path.
+std::string periods_file(const std::string& spec) {
+  return !spec.empty() && spec[0] == '@' ? spec.substr(1) : "";
+}
 
 std::string units_note(const sp::Record& r) {
   return fmt::format("{} ({}), converted to m/s2", to_string(r.file_units),
@@ -51,12 +64,17 @@ struct SpectrumArgs {
 };
 
 void run_spectrum(const SpectrumArgs& a) {
-  auto r1 = sp::read_record(a.record, a.rec.options());
+  check_output_files({{"RECORD", a.record}, {"--rotd", a.rotd}, {"--periods", periods_file(a.periods)}},
+                     {{"--out", a.out}, {"--plot", a.plot}});
+  const double pga = a.scale_pga.empty() ? 0.0 : target_pga(a.scale_pga);
   sp::SpectrumOptions so;
   so.dampings = sp::parse_dampings(a.damping);
   so.periods = a.periods.empty() ? sp::default_periods() : sp::parse_periods(a.periods);
   so.short_period = sp::parse_short_period_mode(a.mode);
   so.method = sp::parse_spectrum_method(a.method);
+  auto r1 = sp::read_record(a.record, a.rec.options());
+  so.validate(r1.accel, fmt::format("--periods {} for {}",
+                                    a.periods.empty() ? "0.01:20:100 (the default)" : a.periods, a.record));
   sp::SpectrumCsvMeta meta;
   meta.record = a.record;
   meta.format = to_string(r1.format);
@@ -66,7 +84,9 @@ void run_spectrum(const SpectrumArgs& a) {
   std::optional<sp::Record> r2;
   double factor = 1.0;
   if (!a.scale_pga.empty()) {
-    factor = sp::scale_to_pga(r1.accel, parse_acceleration(a.scale_pga));
+    if (!(r1.accel.peak_abs() > 0.0))
+      throw InputError(where(a.record, 0, "the record is all zeros; --scale-pga cannot scale it"));
+    factor = sp::scale_to_pga(r1.accel, pga);
     meta.scale = fmt::format("PGA scaled to {} (factor {:.6g}{})", a.scale_pga, factor,
                              a.rotd.empty() ? "" : ", both components");
   }
@@ -119,6 +139,10 @@ struct FasArgs {
 };
 
 void run_fas(const FasArgs& a) {
+  check_output_files({{"RECORD", a.record}}, {{"--out", a.out}, {"--plot", a.plot}});
+  if (!(a.smooth >= 0.0) || !std::isfinite(a.smooth))
+    throw InputError(
+        fmt::format("--smooth {}: the Konno-Ohmachi bandwidth must be >= 0 (0 = none)", a.smooth));
   const auto r = sp::read_record(a.record, a.rec.options());
   const auto s = sp::fourier_amplitude(r.accel);
   std::vector<double> sm;
@@ -239,6 +263,7 @@ void add_motion(CLI::App& app) {
   c->add_option("--duration", a->p.duration, "record length, s (default max(4 + 4 Td, 20 s))");
   c->add_option("--out", a->out, "output CSV")->required();
   c->callback([a] {
+    check_output_files({}, {{"--out", a->out}});
     const auto ts = sp::synthesize(a->p);
     auto meta = sp::synth_meta(a->p);
     meta.comments.push_back(
