@@ -22,7 +22,7 @@ function(slosh_add_test name)
 endfunction()
 
 add_subdirectory(common)
-foreach(component spectra analytic solver pipeline verify)
+foreach(component spectra analytic solver pipeline verify reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

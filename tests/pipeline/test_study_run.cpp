@@ -10,6 +10,7 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include "run_slosh.hpp"
 #include "shared_data.hpp"
 #include "slosh/common/io.hpp"
 
@@ -24,11 +25,9 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-/// Runs the slosh binary with `args`; stderr goes to `err`. Returns the exit status.
+/// Runs the slosh binary with `args`; stderr goes to `err` (stdout beside it). Returns the exit status.
 int run_slosh(const std::string& args, const fs::path& err) {
-  const std::string cmd = std::string("'") + SLOSH_BIN + "' " + args + " 2> '" + err.string() + "'";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return slosh::test::run_slosh(args, err.string() + ".out", err, 3600);
 }
 
 /// Rows of a CSV as maps column -> cell (no quoted commas in the columns we read).
@@ -91,6 +90,7 @@ TEST_CASE("study smoke with the real records: every table row, real Kobe and Nor
   CHECK(reused == m["tasks"].size());
   fs::remove_all(out);
   fs::remove(err);
+  fs::remove(err.string() + ".out");
 }
 
 TEST_CASE("study without --records uses the synthetic fallbacks, loudly") {
@@ -111,4 +111,5 @@ TEST_CASE("study without --records uses the synthetic fallbacks, loudly") {
   CHECK(slosh::read_text_file(out / "motions/kobe.csv").find("SYNTHETIC FALLBACK") != std::string::npos);
   fs::remove_all(out);
   fs::remove(err);
+  fs::remove(err.string() + ".out");
 }
