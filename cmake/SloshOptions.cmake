@@ -20,6 +20,17 @@ if(SLOSH_SANITIZE)
   target_link_options(slosh_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+if(SLOSH_FUZZ)
+  # libFuzzer instruments every library (coverage feedback) without linking its main; fuzz/ executables add
+  # -fsanitize=fuzzer. The sanitizer set is the SLOSH_SANITIZE one (see there for -fno-sanitize=vptr).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SLOSH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(slosh_sanitizers INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g)
+  target_link_options(slosh_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
 # Code generation: portable by default (x86-64-v2, SSE4.2); SLOSH_NATIVE opts into -march=native.
 # Hot loops that gain from AVX2/AVX-512 use function multi-versioning (target_clones) for runtime dispatch.
 add_library(slosh_codegen INTERFACE)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package slosh needs to build, test and plot. Safe to run again.
+# Installs every Debian 12 package slosh needs to build, test and plot, and clang with its libFuzzer
+# runtime (libclang-rt-14-dev) for the fuzz targets (fuzz/, -DSLOSH_FUZZ=ON). Safe to run again.
 set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   libtbb-dev libeigen3-dev libfftw3-dev libgsl-dev
   libcli11-dev libfmt-dev doctest-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox
+  clang libclang-rt-14-dev
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
