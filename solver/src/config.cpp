@@ -102,7 +102,11 @@ bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
 void SimulationConfig::validate() const {
   tank.validate();
   require(std::isfinite(fill), "fill", "must be a number");
-  tank.validate_fill(fill);
+  try {
+    tank.validate_fill(fill);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("fill: {}", e.what()));  // names the field, like every other check
+  }
   require(dim == 2 || dim == 3, "dim", fmt::format("must be 2 or 3, got {}", dim));
   require(dim == 3 || tank.is_box(), "dim", "2D is the x-z slice of a box; a cylinder needs dim 3");
   require(finite_pos(dx), "dx", "must be a positive spacing in m");
