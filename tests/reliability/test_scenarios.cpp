@@ -24,8 +24,8 @@ namespace {
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
-/// A free decay long enough to be interrupted (2D, ~100 particles; about 0.1 s of wall time per simulated
-/// second on one core).
+/// A 2D free decay of ~100 particles (0.5-1 s of wall time per simulated second on one core): 8 s runs long
+/// enough to be interrupted after its first 0.2 s of probes.
 std::string decay_args(const fs::path& out, double duration, const std::string& extra = "") {
   return "simulate --tank box:L=1,B=1,H=1 --fill 0.5 --dim 2 --dx 0.1 --motion none --initial-tilt 0.05 "
          "--threads 1 --quiet --duration " +
@@ -44,7 +44,7 @@ std::string text(const fs::path& p) { return slosh::read_text_file(p); }
 /// --resume completes it to the same probes.csv as an uninterrupted run.
 void interrupt_and_resume(int sig, const std::string& name) {
   TempDir d(name);
-  const double duration = 40.0;
+  const double duration = 8.0;
   REQUIRE(run_slosh(decay_args(d / "ref", duration), d / "ref.out", d / "ref.err") == 0);
   const pid_t pid = start_slosh(decay_args(d / "run", duration), d / "run.out", d / "run.err");
   REQUIRE(wait_until([&] { return size_of(d / "run/probes.csv") > 2000; }));
@@ -94,7 +94,7 @@ TEST_CASE("scenario-simulate-sigterm: SIGTERM does the same") { interrupt_and_re
 TEST_CASE(
     "scenario-simulate-kill9-resume: after kill -9, --resume from the last checkpoint equals a whole run") {
   TempDir d("kill9");
-  const double duration = 40.0;
+  const double duration = 8.0;
   const std::string often = "--checkpoint-minutes 0.002";  // every 0.12 s of wall time
   REQUIRE(run_slosh(decay_args(d / "ref", duration, often), d / "ref.out", d / "ref.err") == 0);
   const pid_t pid = start_slosh(decay_args(d / "run", duration, often), d / "run.out", d / "run.err");
