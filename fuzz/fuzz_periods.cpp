@@ -1,7 +1,8 @@
 // Fuzz target for the period lists of `slosh spectrum --periods` and processing.spectrum_periods
 // ("0.1,0.5,2", "0.01:20:100", the lines of an @FILE) and for damping lists. What parses is at most
 // kMaxPeriods positive finite periods; checking it against a record never throws anything but InputError.
-// Inputs starting with '@' would name files: they are fed as file contents instead.
+// An input starting with '@' names a file: only regular files of at most 640 kB are read, so the fuzzer
+// reaches the checks of any path (too long, missing, a folder, a device) and never blocks.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -34,11 +35,9 @@ void check(const std::vector<double>& periods) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = slosh::fuzz::text(data, size);
-  if (text.find_first_not_of(" \t") != std::string::npos && text[text.find_first_not_of(" \t")] != '@') {
-    try {
-      check(sp::parse_periods(text));
-    } catch (const slosh::InputError&) {
-    }
+  try {
+    check(sp::parse_periods(text));
+  } catch (const slosh::InputError&) {
   }
   try {
     const auto v = sp::parse_period_lines(slosh::split_lines(text), "fuzz-input");

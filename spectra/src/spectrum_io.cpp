@@ -42,9 +42,13 @@ std::vector<double> parse_periods(const std::string& spec) {
   std::vector<double> out;
   if (s[0] == '@') {
     const std::filesystem::path file = s.substr(1);
-    if (!std::filesystem::exists(file))
-      throw InputError(fmt::format("--periods {}: no such file", file.string()));
-    out = parse_period_lines(read_lines(file, kMaxPeriods * 64), file.string());
+    std::vector<std::string> lines;
+    try {
+      lines = read_lines(file, kMaxPeriods * 64);  // 64 bytes a period is generous
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("--periods @FILE: {}", e.what()));
+    }
+    out = parse_period_lines(lines, file.string());
   } else if (s.find(':') != std::string::npos) {
     std::string t = s;
     for (auto& c : t)

@@ -151,7 +151,9 @@ TEST_CASE("spectra: sub-step counts saturate instead of overflowing; counts are 
   CHECK(err("0.01:10:100000000") ==
         "--periods 0.01:10:100000000: count 100000000 is more than the 10000 periods accepted");
   CHECK(err("1e999").find("'1e999' is not a number") != std::string::npos);
-  CHECK(err("@/dev/zero") == "/dev/zero: not a regular file but a device");
+  CHECK(err("@/dev/zero") == "--periods @FILE: /dev/zero: not a regular file but a device");
+  // A name too long for the file system (found by fuzz_periods: std::filesystem threw, not InputError).
+  CHECK(err("@" + std::string(5000, 'x')).find("cannot be read: File name too long") != std::string::npos);
   std::string many;
   for (int i = 1; i <= 10001; ++i) many += (i > 1 ? "," : "") + std::to_string(i);
   CHECK(err(many).find("10001 periods, more than the 10000 accepted") != std::string::npos);

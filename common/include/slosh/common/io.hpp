@@ -45,6 +45,8 @@ inline void require_regular_file(const std::filesystem::path& path,
                                  std::uintmax_t max_bytes = std::numeric_limits<std::uintmax_t>::max()) {
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
+  if (ec && st.type() != std::filesystem::file_type::not_found)  // a name too long, a loop of links, ...
+    throw InputError(fmt::format("{}: cannot be read: {}", path.string(), ec.message()));
   if (st.type() == std::filesystem::file_type::not_found)
     throw InputError(fmt::format("{}: no such file", path.string()));
   if (st.type() != std::filesystem::file_type::regular)
