@@ -242,6 +242,11 @@ void apply_override(Study& s, const std::string& assignment, const std::string& 
   try {
     holder = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
+    try {
+      (void)nlohmann::json(value).dump();  // nlohmann checks the UTF-8 a TOML file would have had to be
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(fmt::format("{}: {}: the value is not valid UTF-8 text", origin, key));
+    }
     holder = toml::table{{"v", value}};
   }
   const toml::node& node = *holder.get("v");

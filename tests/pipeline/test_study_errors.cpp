@@ -84,3 +84,10 @@ TEST_CASE("study: a study file's value wins over the default preset; --preset wi
   CHECK(error_of(replace(kStudy, "dx = 0.1", "dx = 0.0"), {.preset = "quick"}) ==
         "s.toml:12: solver.dx: must be positive (m)");
 }
+
+TEST_CASE("study: a --set value that is not valid UTF-8 is an input error (found by fuzz_study)") {
+  CHECK(error_of(kStudy, {.overrides = {"study.title=caf\xe9"}}) ==
+        "--set: study.title: the value is not valid UTF-8 text");
+  CHECK(parse_study_text(kStudy, "s.toml", {.overrides = {"study.title=caf\xc3\xa9"}}).title ==
+        "caf\xc3\xa9");
+}
