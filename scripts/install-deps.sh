@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package slosh needs to build, test and plot. Safe to run again.
+# Installs every Debian 12 package slosh needs to build, test and plot, and clang with its libFuzzer
+# runtime (libclang-rt-14-dev) for the fuzz targets (fuzz/, -DSLOSH_FUZZ=ON). Safe to run again.
 set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
@@ -7,6 +8,7 @@ PACKAGES=(
   libcli11-dev libfmt-dev doctest-dev libtomlplusplus-dev nlohmann-json3-dev
   gnuplot-nox
   libopenmpi-dev openmpi-bin
+  clang libclang-rt-14-dev
 )
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

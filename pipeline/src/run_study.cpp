@@ -137,12 +137,23 @@ void print_summary(const RunSummary& s, const fs::path& out, bool quiet, bool re
     if (t.status == TaskStatus::Failed ||
         (!quiet && t.status == TaskStatus::Cancelled && t.error.rfind("not started", 0) != 0))
       std::fprintf(stderr, "  %s %s: %s\n", to_string(t.status).c_str(), t.id.c_str(), t.error.c_str());
-  if (report) std::fprintf(stderr, "  report: %s\n", (out / "report.html").string().c_str());
+  if (!report) return;
+  // The report this run wrote, if any (none when interrupted before it, or outside --only).
+  for (const auto& t : s.tasks) {
+    if (t.id != "report" || !succeeded(t.status) || !t.outputs.contains("files")) continue;
+    const fs::path written = out / t.outputs["files"][0].get<std::string>();
+    if (t.outputs.value("beside", false))
+      std::fprintf(stderr, "  report: %s (incomplete; the last complete one, %s, is kept)\n",
+                   written.string().c_str(), (out / "report.html").string().c_str());
+    else
+      std::fprintf(stderr, "  report: %s\n", written.string().c_str());
+  }
 }
 
 /// The study, its graph (after --only and --shard) and this process's threads: what every MPI rank builds.
 struct Prepared {
   fs::path file;
+  fs::path verify;  ///< the verification results the report reads
   Study st;
   int threads = 1;
   TaskGraph g;
@@ -154,13 +165,17 @@ struct Prepared {
 Prepared prepare(const StudyRunOptions& o) {
   Prepared p;
   p.file = o.study_file.empty() ? bundled_study(o.argv0) : o.study_file;
-  p.st = parse_study(p.file, {.preset = o.preset, .overrides = o.overrides});
+  // The bundled study's [solver] section is the paper's settings; it runs with the default preset as if
+  // --preset quick were given (README), so that `slosh study` takes half an hour, not days.
+  std::optional<std::string> preset = o.preset;
+  if (!preset && o.study_file.empty()) preset = kDefaultPreset;
+  p.st = parse_study(p.file, {.preset = preset, .overrides = o.overrides});
   // Under MPI: rank 0 (light tasks) shares its host's cores with every rank there; the SPH ranks share
   // them among themselves.
   const int sharing = !o.mpi ? 1 : o.mpi->rank() == 0 ? o.mpi->ranks_on_host() : o.mpi->workers_on_host();
   p.threads = detail::default_threads(o.threads, sharing);
-  const fs::path verify = o.verify_json.empty() ? o.out_dir / "verify.json" : o.verify_json;
-  p.g = build_study_graph(p.st, o.records_dirs, verify, p.threads);
+  p.verify = o.verify_json.empty() ? o.out_dir / "verify.json" : o.verify_json;
+  p.g = build_study_graph(p.st, o.records_dirs, p.verify, p.threads);
   if (!o.only.empty()) {
     p.g = p.g.select(o.only);
     if (p.g.size() == 0) throw InputError(fmt::format("--only '{}' matches no task", o.only));
@@ -212,6 +227,10 @@ int run_study(const StudyRunOptions& o) {
   const Study& st = p.st;
   const int threads = p.threads;
   TaskGraph& g = p.g;
+  if (!(o.mpi && o.mpi->rank() != 0)) {
+    detail::preflight_motions({st, o.records_dirs, p.verify, threads});
+    detail::preflight_sph(st);
+  }
   if (o.plan_shares > 0) {
     detail::print_shares(p.work, o.plan_shares, threads, kParticleStepsPerSecondPerThread, stdout);
     return 0;

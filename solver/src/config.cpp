@@ -40,10 +40,14 @@ Excitation Excitation::parse(std::string_view text) {
   if (!kv.count("a0") || !kv.count("f"))
     throw InputError(fmt::format("motion '{}': harmonic needs a0= and f=", text));
   const double a0 = parse_acceleration(kv["a0"]);
+  if (!(a0 > 0.0))
+    throw InputError(
+        fmt::format("motion '{}': a0 must be a positive amplitude (use 'none' for no motion)", text));
   char* end = nullptr;
   const double f = std::strtod(kv["f"].c_str(), &end);
-  if (kv["f"].empty() || *end != '\0' || !(f > 0.0) || !std::isfinite(f))
-    throw InputError(fmt::format("motion '{}': f must be a positive frequency in Hz", text));
+  // 100 Hz is above any earthquake or shake-table motion (records hold nothing above their 25-50 Hz filters).
+  if (kv["f"].empty() || *end != '\0' || !(f > 0.0) || !(f <= 100.0))
+    throw InputError(fmt::format("motion '{}': f must be a frequency in (0, 100] Hz", text));
   for (const auto& [k, v] : kv)
     if (k != "a0" && k != "f")
       throw InputError(fmt::format("motion '{}': unknown key '{}' (a0, f)", text, k));
@@ -102,7 +106,11 @@ bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
 void SimulationConfig::validate() const {
   tank.validate();
   require(std::isfinite(fill), "fill", "must be a number");
-  tank.validate_fill(fill);
+  try {
+    tank.validate_fill(fill);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("fill: {}", e.what()));  // names the field, like every other check
+  }
   require(dim == 2 || dim == 3, "dim", fmt::format("must be 2 or 3, got {}", dim));
   require(dim == 3 || tank.is_box(), "dim", "2D is the x-z slice of a box; a cylinder needs dim 3");
   require(finite_pos(dx), "dx", "must be a positive spacing in m");
@@ -112,6 +120,9 @@ void SimulationConfig::validate() const {
           "too coarse for the tank (need at least 8 particles across)");
   require(finite_pos(duration), "duration", "must be positive, s");
   require(std::isfinite(start) && start >= 0.0, "start", "must be >= 0 s");
+  require(excitation.kind != Excitation::Kind::Record || start < excitation.record.duration(), "start",
+          fmt::format("{} s is at or past the end of the motion, which is {} s long", start,
+                      excitation.record.duration()));
   require(finite_pos(output_dt), "output_dt", "must be positive, s");
   require(std::isfinite(vtk_dt) && vtk_dt >= 0.0, "vtk_dt", "must be >= 0 s (0 = off)");
   require(std::isfinite(pressure_series_dt) && pressure_series_dt >= 0.0, "pressure_series_dt",

@@ -84,6 +84,13 @@ bool reusable(const json& stamp, const std::string& hash, const fs::path& out_di
   return true;
 }
 
+// The stamp's outputs are good (not from a degraded run) and its files still have their recorded sizes.
+bool intact_good(const std::optional<json>& stamp, const fs::path& out_dir) {
+  if (!stamp || stamp->value("status", "") != "done") return false;
+  if (stamp->value("outputs", json::object()).value("degraded", false)) return false;
+  return reusable(*stamp, stamp->value("input_hash", ""), out_dir);
+}
+
 json result_json(const TaskResult& r, const std::string& digest, const json& files) {
   return {{"id", r.id},
           {"kind", r.kind},
@@ -123,18 +130,31 @@ json placement(const RunOptions& o) {
 using DepStates = std::map<std::string, std::pair<TaskStatus, std::string>>;
 
 // Runs task i's body here; fills res (status, outputs, error, times, ran_on), the digest and the files.
+// A degraded run (a dependency failed) marks its outputs; one that runs beside intact good outputs writes
+// its files as NAME.partial.EXT, so the good ones stay.
+struct RunMode {
+  bool degraded = false;
+  bool beside = false;
+};
+
 void run_body(const TaskGraph& g, std::size_t i, const RunOptions& o, ProgressSink& sink, int threads,
               const std::map<std::string, json>& dep_out, const DepStates& dep_state, TaskResult& res,
-              std::string& digest, json& files) {
+              std::string& digest, json& files, RunMode mode = {}) {
   const Task& t = g.task(i);
   res.start = utc_now();
   res.threads = threads;
   res.ran_on = placement(o);
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    Context ctx(g, i, o, sink, res.input_hash, threads, &dep_out, &dep_state);
+    Context ctx(g, i, o, sink, res.input_hash, threads, &dep_out, &dep_state, mode.beside);
     res.outputs = t.run(ctx);
     if (!res.outputs.is_object()) res.outputs = json{{"value", res.outputs}};
+    if (mode.degraded) res.outputs["degraded"] = true;
+    if (mode.beside) {
+      res.outputs["beside"] = true;
+      if (res.outputs.contains("files"))
+        for (auto& f : res.outputs["files"]) f = partial_name(f.get<std::string>());
+    }
     std::string missing;
     files = describe_files(o.out_dir, res.outputs, missing);
     if (!missing.empty()) throw std::runtime_error("declared output '" + missing + "' was not written");
@@ -180,10 +200,12 @@ class GraphRun {
     DepStates dep_state;
     json dep_hashes = json::object();
     std::string blocker;
+    bool degraded = false;  // a dependency failed or itself ran degraded
     {
       std::lock_guard lk(mu_);
       for (std::size_t d : g_.dep_indices(i)) {
         const TaskResult& r = results_[d];
+        degraded = degraded || !succeeded(r.status) || r.outputs.value("degraded", false);
         dep_state[r.id] = {r.status, r.error};
         dep_out[r.id] = succeeded(r.status) ? r.outputs : json::object();
         dep_hashes[r.id] = succeeded(r.status) ? digests_[d] : to_string(r.status) + ": " + r.error;
@@ -198,6 +220,7 @@ class GraphRun {
     json files = json::object();
     const fs::path stamp_path = o_.out_dir / ".tasks" / stamp_name(t.id);
     std::optional<Held> claim;  // held until the stamp is written, below
+    bool beside = false;
     if (o_.cancel && o_.cancel->load()) {
       res.status = TaskStatus::Cancelled;
       res.error = "not started: run interrupted";
@@ -213,7 +236,9 @@ class GraphRun {
         res.error = "not started: run interrupted while another process held the task";
       } else if (!o_.force && claim->waited && reuse(stamp_path, res, digest, files)) {
       } else {
-        run(i, threads, res, dep_out, dep_state, digest, files);
+        degraded = degraded && t.runs_after_failure;
+        beside = degraded && intact_good(read_json(stamp_path), o_.out_dir);
+        run(i, threads, res, dep_out, dep_state, digest, files, degraded, beside);
       }
     }
     if (res.status != TaskStatus::Reused)
@@ -224,7 +249,7 @@ class GraphRun {
     results_[i] = res;
     digests_[i] = digest;
     const json entry = result_json(res, digest, files);
-    if (res.status == TaskStatus::Done) write_text_atomic(stamp_path, entry.dump(1));
+    if (res.status == TaskStatus::Done && !beside) write_text_atomic(stamp_path, entry.dump(1));
     manifest_tasks_[t.id] = entry;
     write_manifest_locked();
   }
@@ -281,7 +306,7 @@ class GraphRun {
   }
 
   void run(std::size_t i, int threads, TaskResult& res, const std::map<std::string, json>& dep_out,
-           const DepStates& dep_state, std::string& digest, json& files) {
+           const DepStates& dep_state, std::string& digest, json& files, bool degraded, bool beside) {
     const Task& t = g_.task(i);
     sink_.task_started(t.id, t.kind);
     TaskCall call;
@@ -292,12 +317,13 @@ class GraphRun {
     for (const auto& [id, st] : dep_state) call.dep_states[id] = {to_string(st.first), st.second};
     std::optional<json> remote;
     try {
-      remote = ex_.run_elsewhere(g_, call);
+      // A degraded run stays here: only this process knows to write beside intact outputs.
+      if (!degraded) remote = ex_.run_elsewhere(g_, call);
     } catch (const std::exception& e) {
       remote = json{{"status", "failed"}, {"error", e.what()}, {"start", utc_now()}, {"end", utc_now()}};
     }
     if (!remote) {
-      run_body(g_, i, o_, sink_, threads, dep_out, dep_state, res, digest, files);
+      run_body(g_, i, o_, sink_, threads, dep_out, dep_state, res, digest, files, {degraded, beside});
       return;
     }
     result_from_json(*remote, res, digest, files);
@@ -313,7 +339,10 @@ class GraphRun {
     try {
       write_text_atomic(o_.out_dir / o_.manifest_name, m.dump(1));
     } catch (const std::exception& e) {
-      sink_.warning("manifest", e.what());
+      // Once: a read-only OUT fails the same way after every task.
+      if (!manifest_warned_)
+        sink_.warning("manifest", std::string(e.what()) + " (the manifest is not updated)");
+      manifest_warned_ = true;
     }
   }
 
@@ -327,6 +356,7 @@ class GraphRun {
   std::vector<std::string> digests_;
   json manifest_tasks_ = json::object();
   bool warned_unsupported_ = false;
+  bool manifest_warned_ = false;
 };
 
 }  // namespace
