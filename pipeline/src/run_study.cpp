@@ -181,7 +181,11 @@ Prepared prepare(const StudyRunOptions& o) {
     if (p.g.size() == 0) throw InputError(fmt::format("--only '{}' matches no task", o.only));
   }
   const bool worker = o.mpi && o.mpi->rank() != 0;
-  if (!worker) p.work = detail::heavy_work(p.st, p.g);
+  if (!worker) {  // bad settings and records named before any estimate or task uses them
+    detail::preflight_motions({p.st, o.records_dirs, p.verify, p.threads});
+    detail::preflight_sph(p.st);
+    p.work = detail::heavy_work(p.st, p.g);
+  }
   if (!o.shard.empty()) {
     p.shard = detail::parse_shard(o.shard);
     const auto ids = detail::shard_tasks(p.work, p.shard);
@@ -227,10 +231,6 @@ int run_study(const StudyRunOptions& o) {
   const Study& st = p.st;
   const int threads = p.threads;
   TaskGraph& g = p.g;
-  if (!(o.mpi && o.mpi->rank() != 0)) {
-    detail::preflight_motions({st, o.records_dirs, p.verify, threads});
-    detail::preflight_sph(st);
-  }
   if (o.plan_shares > 0) {
     detail::print_shares(p.work, o.plan_shares, threads, kParticleStepsPerSecondPerThread, stdout);
     return 0;

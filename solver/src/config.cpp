@@ -130,13 +130,14 @@ void SimulationConfig::validate() const {
   for (double t : pressure_times)
     require(std::isfinite(t) && t >= 0.0 && t <= duration, "pressure_times",
             fmt::format("{} s is outside [0, duration = {} s]", t, duration));
+  parse_kernel(kernel);
+  require(finite_pos(coefh) && coefh >= 0.5 && coefh <= 3.0, "coefh", "must be in [0.5, 3]");
+  // After coefh: the lines' distance is a multiple of h.
   require(std::isfinite(probe_inset) && probe_inset >= 0.0, "probe_inset", "must be >= 0 m (0 = 2h)");
   require(probe_distance() + smoothing_length() < tank.half_extent_x(), "probe_inset",
           fmt::format("the elevation lines at {} m and {} m inside the wall must lie inside the tank "
                       "(half length {} m)",
                       probe_distance(), probe_distance() + smoothing_length(), tank.half_extent_x()));
-  parse_kernel(kernel);
-  require(finite_pos(coefh) && coefh >= 0.5 && coefh <= 3.0, "coefh", "must be in [0.5, 3]");
   require(finite_pos(coefsound), "coefsound", "must be positive");
   require(finite_pos(rho0), "rho0", "must be positive, kg/m^3");
   require(finite_pos(gamma), "gamma", "must be positive");

@@ -43,9 +43,10 @@ void check_reaction(SimulationConfig c) {
   detail::HealthRow hr;
   const auto row = detail::measure<D>(s, ag, hr);
   CHECK(row.shear == doctest::Approx(walls_x).epsilon(1e-9).scale(scale));
-  // Vertically the walls carry the liquid's weight: bottom, walls and roof together.
+  // Vertically the liquid's weight presses on the walls (bottom, walls and roof together): -M g, to within
+  // the liquid's vertical momentum rate under 0.2 g of horizontal shaking (a few % of M g here).
   const double walls_z = -(momentum_z - M * (-s.p.g));
-  CHECK(walls_z == doctest::Approx(M * s.p.g).epsilon(0.05));
+  CHECK(walls_z == doctest::Approx(-M * s.p.g).epsilon(0.05));
 }
 
 }  // namespace
