@@ -1,4 +1,4 @@
-// `slosh simulate`: the SPH solver's command line (issue 4, item 7).
+// `slosh simulate`: the SPH solver's command line (docs/solver.md).
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -184,9 +184,11 @@ void add_solver_commands(CLI::App& app) {
       "      --duration 10 --out out/decay2d\n"
       "  slosh simulate --tank cylinder:R=1.744,H=3 --fill 2 --motion harmonic:a0=0.02g,f=0.4 --out out/h\n"
       "  slosh simulate --paper-counts        (particle counts of the paper's four tanks at dx = 0.05 m)\n"
-      "Outputs in DIR: probes.csv (t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,\n"
-      "base_moment_Nm,mass_kg,dt_s), health.csv, pressure_t*.csv, pressure_series.csv, vtk/*.vtp, run.json,\n"
-      "checkpoint.bin. A run killed or interrupted continues with the same command plus --resume.");
+      "Outputs in DIR: probes.csv (per output interval: wall elevations at 2h and 3h and extrapolated to the\n"
+      "wall, kinetic energy, roof force and base shear sampled and as the peak and impulse over every step;\n"
+      "its header names each column with its unit), health.csv, pressure_t*.csv, pressure_series.csv,\n"
+      "vtk/*.vtp, run.json, checkpoint.bin. A run killed or interrupted continues with the same command plus\n"
+      "--resume.");
   sub->add_option("--tank", args->tank, "tank spec: box:L=..,B=..,H=.. or cylinder:R=..,H=..")
       ->capture_default_str();
   sub->add_option("--fill", c.fill, "still-water depth D, m")->capture_default_str();

@@ -1,4 +1,4 @@
-// `slosh verify`: the verification harness (issue 7; slosh::pipeline, verify.hpp).
+// `slosh verify`: the verification harness (slosh::pipeline, verify.hpp).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,7 +11,7 @@ namespace slosh::app {
 namespace {
 
 struct VerifyArgs {
-  std::string level = "quick", only, out = "verify-out", shared;
+  std::string level = "quick", only, data = "any", out = "verify-out", shared;
   int threads = 0, skipped_exit = 0;
   bool quiet = false, force = false, list = false, no_plots = false;
 };
@@ -21,6 +21,7 @@ int run_verify_command(const VerifyArgs& a) {
   v::VerifyOptions o;
   o.level = v::parse_level(a.level);
   o.only = a.only;
+  o.data = v::parse_data_filter(a.data);
   o.out_dir = a.out;
   o.shared_dir = a.shared;
   o.threads = a.threads;
@@ -28,9 +29,8 @@ int run_verify_command(const VerifyArgs& a) {
   o.force = a.force;
   o.plots = !a.no_plots;
   if (a.list) {
-    for (const auto& c : v::catalogue(o.level, o.shared_dir))
-      if (v::matches_only(c.id, o.only))
-        std::printf("%-32s %-9s %s\n", c.id.c_str(), c.group.c_str(), c.title.c_str());
+    for (const auto& c : v::select_cases(o))
+      std::printf("%-32s %-9s %s\n", c.id.c_str(), c.group.c_str(), c.title.c_str());
     return 0;
   }
   const auto report = v::run_verify(o);
@@ -77,6 +77,10 @@ void add_verify_commands(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--only", args->only,
                 "comma-separated globs (* ?) on case ids; a word without * or ? matches ids containing it");
+  c->add_option("--data", args->data,
+                "any | none (only cases that need no shared data) | shared (only cases that need it)")
+      ->check(CLI::IsMember({"any", "none", "shared"}))
+      ->capture_default_str();
   c->add_option("--out", args->out, "output folder")->capture_default_str();
   c->add_option("--shared", args->shared,
                 "folder holding records/ and spectra-reference/ (default: env "

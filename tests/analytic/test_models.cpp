@@ -80,7 +80,7 @@ TEST_CASE("ACI 350.3 period formula is the first-mode exact period with pi -> 3.
   }
 }
 
-TEST_CASE("EN 1998-4 model: exact impulsive + first mode; API not applicable to boxes; names") {
+TEST_CASE("EN 1998-4 model: exact impulsive + first mode, API not applicable to boxes, names") {
   const Tank c = Tank::parse("cylinder:R=1.744,H=3"), b = Tank::parse("box:L=3,B=3,H=3");
   const auto en = mechanical_model("en1998_4", c, 2.0);
   const auto ex = mechanical_model("exact", c, 2.0, 8);

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slosh/common/io.hpp"
@@ -27,15 +29,37 @@ TEST_CASE("write_file_atomic: a failing writer leaves the old file intact") {
   fs::remove(p);
 }
 
-TEST_CASE("parallel_for: every index once, independent of the thread count") {
-  for (int threads : {1, 2}) {
-    std::vector<int> hits(1000, 0);
+TEST_CASE("parallel_for: the same blocks, each index once, for 1, 2, 3 and 8 threads") {
+  // A reduction done per block and combined in block order is thread-count independent only if the block
+  // boundaries are: record them, and a float sum per block whose order-dependent rounding would show a
+  // different split. Expected blocks from the contract: [k grain, min((k + 1) grain, n)).
+  constexpr std::size_t n = 1000, grain = 7;
+  std::vector<std::pair<std::size_t, std::size_t>> want;
+  for (std::size_t lo = 0; lo < n; lo += grain) want.emplace_back(lo, std::min(lo + grain, n));
+  std::vector<float> want_sums;
+  for (const auto& [lo, hi] : want) {
+    float s = 0.0f;
+    for (std::size_t i = lo; i < hi; ++i) s += 1.0f / static_cast<float>(i + 1);
+    want_sums.push_back(s);
+  }
+  for (int threads : {1, 2, 3, 8}) {
+    CAPTURE(threads);
+    std::vector<int> hits(n, 0);
+    std::vector<std::pair<std::size_t, std::size_t>> blocks(want.size(), {0, 0});
+    std::vector<float> sums(want.size(), 0.0f);
     slosh::with_threads(threads, [&] {
-      slosh::parallel_for(hits.size(), 7, [&](std::size_t lo, std::size_t hi) {
-        for (std::size_t i = lo; i < hi; ++i) hits[i] += 1;
+      slosh::parallel_for(n, grain, [&](std::size_t lo, std::size_t hi) {
+        const std::size_t k = lo / grain;
+        blocks[k] = {lo, hi};
+        for (std::size_t i = lo; i < hi; ++i) {
+          hits[i] += 1;
+          sums[k] += 1.0f / static_cast<float>(i + 1);
+        }
       });
     });
-    for (int h : hits) CHECK(h == 1);
+    CHECK(blocks == want);
+    CHECK(sums == want_sums);
+    CHECK(std::count(hits.begin(), hits.end(), 1) == static_cast<long>(n));
   }
 }
 

@@ -54,7 +54,7 @@ RunSummary run(const TaskGraph& g, const fs::path& out, bool force = false, Prog
 
 }  // namespace
 
-TEST_CASE("dag: a degraded run writes beside the last good outputs; the next good run writes in place") {
+TEST_CASE("dag: a degraded run writes beside the last good outputs, the next good run writes in place") {
   slosh::test::TempDir d("dag-degraded");
   REQUIRE(run(graph(false, 1), d.path).ok());
   CHECK(slosh::read_text_file(d / "tables/t.md") == "case done\n");
@@ -81,7 +81,7 @@ TEST_CASE("dag: with no good outputs yet, a degraded run writes in place, marked
   CHECK(again.at("table").outputs["files"][0] == "tables/t.md");
 }
 
-TEST_CASE("dag: --force reaches the task; a manifest that cannot be written warns once") {
+TEST_CASE("dag: --force reaches the task, a manifest that cannot be written warns once") {
   slosh::test::TempDir d("dag-force");
   REQUIRE(run(graph(false, 1), d.path).ok());
   CHECK(run(graph(false, 1), d.path, true).at("table").outputs["force"] == true);

@@ -17,6 +17,7 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include "skip.hpp"
 #include "slosh/common/io.hpp"
 
 namespace fs = std::filesystem;
@@ -38,10 +39,7 @@ std::string slosh_cmd(const std::string& args) { return std::string("'") + SLOSH
 
 /// Exits 77 (ctest: skipped) in a build without the MPI executor.
 void require_mpi() {
-  if (kMpi) return;
-  std::printf("SKIPPED: this build has no MPI executor (SLOSH_MPI off or no MPI found)\n");
-  std::fflush(stdout);
-  std::_Exit(77);
+  if (!kMpi) slosh::test::skip_case("this build has no MPI executor (SLOSH_MPI off or no MPI found)");
 }
 
 /// mpirun as CI runs it (as root: Open MPI refuses without these two variables), under `timeout` so that

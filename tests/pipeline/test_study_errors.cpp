@@ -67,7 +67,7 @@ TEST_CASE("study: semantic errors found after parsing name the file, line and ke
   CHECK(error_of(kStudy, {.overrides = {"solver.dx=-1"}}) == "--set: solver.dx: must be positive (m)");
 }
 
-TEST_CASE("study: a study file's value wins over the default preset; --preset wins over the file") {
+TEST_CASE("study: a study file's value wins over the default preset, --preset wins over the file") {
   const Study implicit = parse_study_text(kStudy, "s.toml");
   CHECK(implicit.preset == "quick");
   CHECK(implicit.solver.dx == 0.1);       // the file's, not quick's 0.2

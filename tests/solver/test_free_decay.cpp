@@ -18,8 +18,8 @@
 //   with XSPH off, Shepard off, symplectic, 3 boundary layers, Wendland C2, coefsound 20 (-4.3 to -6.8 %).
 //   This case passes partly by cancellation: with alpha = 0.01 + delta-SPH 0.1 the same D/L = 0.33 case gives
 //   -2.2 % (2h line) / -3.2 % (base shear), so the paper's alpha lengthens the period by about 2 % (zeta 0.12
-//   vs 0.05) and offsets a shortening of about the same size. The deep case is kept below, behind
-//   SLOSH_KNOWN_FAILING_TESTS.
+//   vs 0.05) and offsets a shortening of about the same size. The deep case is kept below, known
+//   failing (doctest may_fail, skipped by default).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -70,9 +70,10 @@ TEST_CASE("free decay: 2D first-mode period at L/dx = 60 within 2 %, D/L = 0.33"
   check_decay(c, 0.02, "decay-2D");
 }
 
-#ifdef SLOSH_KNOWN_FAILING_TESTS
-// The paper's aspect ratio: measured -4.8 % (see the top comment); about 270 s.
-TEST_CASE("free decay: 2D first-mode period at L/dx = 60 within 2 %, D/L = 0.67") {
+// The paper's aspect ratio: measured -4.8 % (see the top comment); about 270 s. Known failing: skipped
+// (ctest: Skipped); `--no-skip` runs it.
+TEST_CASE("free decay: 2D first-mode period at L/dx = 60 within 2 %, D/L = 0.67" * doctest::may_fail() *
+          doctest::skip()) {
   SimulationConfig c;
   c.dim = 2;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.6");
@@ -81,13 +82,11 @@ TEST_CASE("free decay: 2D first-mode period at L/dx = 60 within 2 %, D/L = 0.67"
   c.initial_tilt = 0.03;
   check_decay(c, 0.02, "decay-2D-deep");
 }
-#endif
 
 // NOT DONE: the coarse 3D case (narrow box, L/dx = 20, B = 4 particles) is overdamped by wall friction and
 // never crosses zero; a 3D box wide enough (B >= L/2, D/L = 0.67) needs more particles than the budget allows
-// at the solver's present speed. Build with -DSLOSH_KNOWN_FAILING_TESTS to run it.
-#ifdef SLOSH_KNOWN_FAILING_TESTS
-TEST_CASE("free decay: 3D first-mode period, coarse, within 3 %") {
+// at the solver's present speed. Known failing: skipped (ctest: Skipped); `--no-skip` runs it.
+TEST_CASE("free decay: 3D first-mode period, coarse, within 3 %" * doctest::may_fail() * doctest::skip()) {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.12,H=0.3");
   c.fill = 0.15;
@@ -95,4 +94,3 @@ TEST_CASE("free decay: 3D first-mode period, coarse, within 3 %") {
   c.initial_tilt = 0.015;
   check_decay(c, 0.03, "3D");
 }
-#endif

@@ -58,7 +58,7 @@ TEST_CASE("geometry: cylinder walls are smooth rings at R + (k + 1/2) dx, bounda
 
 // The default liquid lies on rings at (q + 1/2) R / n: at every angle the outermost liquid is dx/2 inside the
 // inner surface (one dx from the first wall ring), as on the box's flat walls.
-TEST_CASE("geometry: cylinder liquid on rings conforms to the wall; 'cartesian' keeps the paper's lattice") {
+TEST_CASE("geometry: cylinder liquid on rings conforms to the wall, 'cartesian' keeps the paper's lattice") {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("cylinder:R=0.5,H=0.6");
   c.fill = 0.3;

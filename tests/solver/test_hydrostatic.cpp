@@ -72,7 +72,7 @@ TEST_CASE("hydrostatic: 2D tank at rest, depth not a whole number of layers") {
 // 3D with the Wendland C2 kernel (solver.md option): 0.048 dx, bottom pressure +0.08 % (measured). The
 // paper's cubic spline at coefh 0.92 (h = 1.59 dx, ~136 neighbours) is pairing-unstable in 3D (Dehnen & Aly
 // 2012): at rest a spurious flow grows from the lattice (0.114 dx here after 2 s; in a 1.1 m box at dx 0.05 m
-// 0.37 dx, saturating at 6 cm/s). That case is KNOWN FAILING, compiled with -DSLOSH_KNOWN_FAILING_TESTS.
+// 0.37 dx, saturating at 6 cm/s). That case is known failing: skipped (ctest: Skipped); `--no-skip` runs it.
 TEST_CASE("hydrostatic: 3D tank at rest for 2 s (Wendland C2)") {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=1,B=0.6,H=0.9");
@@ -82,12 +82,10 @@ TEST_CASE("hydrostatic: 3D tank at rest for 2 s (Wendland C2)") {
   check_at_rest(c, 0.6, "3D-wendland");
 }
 
-#ifdef SLOSH_KNOWN_FAILING_TESTS
-TEST_CASE("hydrostatic: 3D tank at rest for 2 s (cubic spline)") {
+TEST_CASE("hydrostatic: 3D tank at rest for 2 s (cubic spline)" * doctest::may_fail() * doctest::skip()) {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=1,B=0.6,H=0.9");
   c.fill = 0.6;
   c.dx = 0.1;
   check_at_rest(c, 0.6, "3D");
 }
-#endif

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pairs.hpp"
+#include "skip.hpp"
 #include "sph.hpp"
 
 using namespace slosh::solver;
@@ -99,9 +100,8 @@ struct RecordOp {
   }
 };
 
-}  // namespace
-
-TEST_CASE("neighbours: the float pair loop's list (portable and AVX-512 compaction) equals brute force") {
+// The float pair loop's neighbour list on the given path equals a brute-force search in the same arithmetic.
+void check_float_lists(bool avx512) {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.4,H=0.5");
   c.fill = 0.3;
@@ -115,9 +115,9 @@ TEST_CASE("neighbours: the float pair loop's list (portable and AVX-512 compacti
   s.equation_of_state();  // fills the float position mirrors
   const Source<3, float> fs = source_f(s.f);
   const float rc2 = static_cast<float>(s.p.rc2);
-  std::vector<bool> paths{false};
-  if (s.p.avx512) paths.push_back(true);  // the AVX-512 compaction only where the CPU has it
-  for (bool avx512 : paths) {
+  if (avx512 && !s.p.avx512)
+    slosh::test::skip_case("this CPU has no AVX-512: its compaction path cannot run");
+  {
     std::size_t total = 0, mismatches = 0, geometry = 0;
     for (std::size_t a = 0; a < s.f.n; ++a) {
       std::array<float, 3> xa{};
@@ -155,4 +155,14 @@ TEST_CASE("neighbours: the float pair loop's list (portable and AVX-512 compacti
     CHECK(mismatches == 0);
     CHECK(geometry == 0);
   }
+}
+
+}  // namespace
+
+TEST_CASE("neighbours: the float pair loop's list (portable compaction) equals brute force") {
+  check_float_lists(false);
+}
+
+TEST_CASE("neighbours: the float pair loop's list (AVX-512 compaction) equals brute force") {
+  check_float_lists(true);
 }

@@ -101,7 +101,7 @@ TEST_CASE("records: NPTS and NDATA are checked against the file before anything 
   CHECK(error_of(frac.path).find(":1: NDATA = '2.5' is not a whole number") != std::string::npos);
 }
 
-TEST_CASE("records: only regular files are read; a FIFO, a folder and /dev/zero are refused at once") {
+TEST_CASE("records: only regular files are read, a FIFO, a folder and /dev/zero are refused at once") {
   TempDir d("bad-record-files");
   const auto fifo = d / "record.fifo";
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
@@ -136,7 +136,7 @@ TEST_CASE("spectra: periods outside the record's range are refused with the rang
   CHECK(sp::period_range(longer).min == doctest::Approx(0.02));
 }
 
-TEST_CASE("spectra: sub-step counts saturate instead of overflowing; counts are capped") {
+TEST_CASE("spectra: sub-step counts saturate instead of overflowing, counts are capped") {
   CHECK(sp::substeps_for(1e-300, 0.01) == INT_MAX);
   CHECK(sp::substeps_for(1e-20, 0.01) == INT_MAX);
   CHECK(sp::substeps_for(0.001, 0.01) == 100);

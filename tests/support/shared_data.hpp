@@ -2,10 +2,10 @@
 // Locating the read-only data beside the repository (../shared/records, ../shared/spectra-reference).
 // Override with the environment variable SLOSH_SHARED_DIR. When the folder is absent (a user's clone)
 // a test calls require_shared(), which prints why and exits 77: ctest reports the test as skipped.
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include "skip.hpp"
 
 namespace slosh::test {
 
@@ -17,12 +17,10 @@ inline std::filesystem::path shared_dir() {
 /// Returns shared_dir()/rel, or exits 77 (skip) when it does not exist.
 inline std::filesystem::path require_shared(const std::string& rel) {
   const auto p = shared_dir() / rel;
-  if (!std::filesystem::exists(p)) {
-    std::printf("SKIPPED: %s not found (set SLOSH_SHARED_DIR to the folder holding records/ and "
-                "spectra-reference/)\n", p.string().c_str());
-    std::fflush(stdout);
-    std::_Exit(77);
-  }
+  if (!std::filesystem::exists(p))
+    skip_case(p.string() +
+              " not found (set SLOSH_SHARED_DIR to the folder holding records/ and "
+              "spectra-reference/)");
   return p;
 }
 

@@ -1,11 +1,17 @@
-# Tests of the verification harness (issue 7).
+# Tests of the verification harness (slosh verify).
 # unit: the harness itself (rows, judgement, json schema, failure detection, --only), seconds.
 slosh_add_test(verify_unit SOURCES test_harness.cpp LIBS slosh::pipeline LABEL unit)
 target_include_directories(verify_unit PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src/verify)
 
-# verification: `slosh verify --level quick` must exit 0 (every case passed; skipped cases, when the shared
-# data is absent, make ctest report SKIPPED through exit code 77). Budget: <= 10 min on 2 cores (aim 6).
+# verification: `slosh verify --level quick`, split by the data a case reads. verify_quick: the cases that
+# need nothing under ../shared must pass (exit 0) in any clone. verify_quick_data: those that read the
+# records or the published spectra; when the shared data is absent they are skipped and ctest reports
+# SKIPPED through exit code 77. Budget together: <= 10 min on 2 cores.
 add_test(NAME verify_quick
-         COMMAND slosh verify --level quick --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick --quiet --force
-                 --skipped-exit-code 77)
-set_tests_properties(verify_quick PROPERTIES LABELS verification SKIP_RETURN_CODE 77 TIMEOUT 1200)
+         COMMAND slosh verify --level quick --data none --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick --quiet
+                 --force)
+set_tests_properties(verify_quick PROPERTIES LABELS verification TIMEOUT 1200)
+add_test(NAME verify_quick_data
+         COMMAND slosh verify --level quick --data shared --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick-data
+                 --quiet --force --skipped-exit-code 77)
+set_tests_properties(verify_quick_data PROPERTIES LABELS verification SKIP_RETURN_CODE 77 TIMEOUT 1200)

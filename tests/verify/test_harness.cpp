@@ -144,7 +144,7 @@ TEST_CASE("a deliberately wrong expected value makes the harness fail (exit code
   fs::remove_all(o.out_dir);
 }
 
-TEST_CASE("a throwing case fails with its message; a case with missing shared data is skipped, not passed") {
+TEST_CASE("a throwing case fails with its message, a case with missing shared data is skipped, not passed") {
   auto o = toy_options("throw");
   v::Case bad = toy_case("toy.throws", 1, 1);
   bad.run = [](const v::CaseEnv&) -> v::CaseOutput { throw std::runtime_error("numerics exploded"); };
@@ -206,6 +206,25 @@ TEST_CASE("--only: globs, substrings, comma lists") {
   auto o = toy_options("only");
   o.only = "no-such-case";
   CHECK_THROWS_AS(v::run_verify(o), slosh::InputError);
+}
+
+TEST_CASE("--data: none and shared split the catalogue by the files a case reads") {
+  v::VerifyOptions o;
+  o.shared_dir = "/nonexistent";
+  const std::size_t all = v::select_cases(o).size();
+  o.data = v::DataFilter::None;
+  const auto none = v::select_cases(o);
+  o.data = v::DataFilter::Shared;
+  const auto shared = v::select_cases(o);
+  CHECK(none.size() + shared.size() == all);
+  CHECK(!none.empty());
+  CHECK(!shared.empty());
+  for (const auto& c : none) CHECK_MESSAGE(c.shared_files.empty(), c.id);
+  for (const auto& c : shared) CHECK_MESSAGE(!c.shared_files.empty(), c.id);
+  bool spectra_needs_data = false;  // the published spectra are under ../shared: never a "none" case
+  for (const auto& c : shared) spectra_needs_data = spectra_needs_data || c.id == "spectra.F1-peer";
+  CHECK(spectra_needs_data);
+  CHECK_THROWS_AS(v::parse_data_filter("some"), slosh::InputError);
 }
 
 TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is finer") {

@@ -357,11 +357,28 @@ bool matches_only(const std::string& id, const std::string& pattern) {
   return false;
 }
 
-VerifyReport run_verify(const VerifyOptions& o) {
+DataFilter parse_data_filter(const std::string& s) {
+  if (s == "any") return DataFilter::Any;
+  if (s == "none") return DataFilter::None;
+  if (s == "shared") return DataFilter::Shared;
+  throw InputError(fmt::format("--data '{}': any, none or shared", s));
+}
+
+std::vector<Case> select_cases(const VerifyOptions& o) {
   std::vector<Case> selected;
-  for (auto& c : catalogue(o.level, o.shared_dir))
+  for (auto& c : catalogue(o.level, o.shared_dir)) {
+    const bool needs = !c.shared_files.empty();
+    if (o.data == DataFilter::None && needs) continue;
+    if (o.data == DataFilter::Shared && !needs) continue;
     if (matches_only(c.id, o.only)) selected.push_back(std::move(c));
-  if (selected.empty()) throw InputError(fmt::format("--only '{}': no verification case matches", o.only));
+  }
+  return selected;
+}
+
+VerifyReport run_verify(const VerifyOptions& o) {
+  const std::vector<Case> selected = select_cases(o);
+  if (selected.empty())
+    throw InputError(fmt::format("--only '{}' with --data: no verification case matches", o.only));
   return run_cases(selected, o);
 }
 

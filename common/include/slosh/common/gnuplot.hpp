@@ -118,7 +118,8 @@ inline std::string script(const Figure& fig, const std::filesystem::path& png) {
       "font 'sans,11' }} else {{ set terminal png noenhanced size {},{} }}\n",
       fig.width, h, fig.width, h);
   o << "set output " << detail::quote(png.string()) << "\n";
-  o << "set grid xtics ytics mxtics mytics\nset key top right opaque\nset termoption noenhanced\n";
+  // The key sits outside the axes, so that no curve is hidden behind it.
+  o << "set grid xtics ytics mxtics mytics\nset key outside right top vertical\nset termoption noenhanced\n";
   o << fmt::format("set multiplot layout {},1 title {}\n", np, detail::quote(fig.title));
   for (std::size_t ip = 0; ip < fig.panels.size(); ++ip) detail::write_panel(o, fig.panels[ip], ip);
   o << "unset multiplot\nset output\n";

@@ -173,9 +173,15 @@ std::vector<Case> kobe_cases(Level level, const std::filesystem::path& shared);
 /// matches ids that contain it. Empty: everything.
 bool matches_only(const std::string& case_id, const std::string& pattern);
 
+/// --data: which cases by the data they read. "any" (default), "none" (only cases that need nothing under
+/// the shared dir: they pass or fail in a clone without it), "shared" (only those that need it).
+enum class DataFilter { Any, None, Shared };
+DataFilter parse_data_filter(const std::string& s);
+
 struct VerifyOptions {
   Level level = Level::Quick;
   std::string only;
+  DataFilter data = DataFilter::Any;
   std::filesystem::path out_dir = "verify-out";
   std::filesystem::path shared_dir;  ///< empty: env SLOSH_SHARED_DIR, else default_shared_dir()
   int threads = 0;                   ///< 0 = all cores
@@ -183,6 +189,9 @@ struct VerifyOptions {
   bool force = false;  ///< rerun cases whose stamps would be reused (same binary, same inputs)
   bool plots = true;   ///< write PNGs (needs gnuplot)
 };
+
+/// The catalogue's cases that --only and --data select, in catalogue order.
+std::vector<Case> select_cases(const VerifyOptions& o);
 
 /// The shared dir when none is given: env SLOSH_SHARED_DIR, else the ../shared next to the source tree.
 std::filesystem::path default_shared_dir();
