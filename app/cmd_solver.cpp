@@ -1,16 +1,19 @@
-// `slosh simulate`: the SPH solver's command line (issue 4, item 7).
+// `slosh simulate`: the SPH solver's command line, one option per field of SimulationConfig's table.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "commands.hpp"
 #include "slosh/common/error.hpp"
 #include "slosh/common/units.hpp"
+#include "slosh/solver/config_fields.hpp"
 #include "slosh/solver/simulation.hpp"
 #include "slosh/spectra/record.hpp"
 
@@ -20,7 +23,8 @@ namespace {
 
 struct SimulateArgs {
   solver::SimulationConfig cfg;
-  std::string tank = "box:L=3,B=3,H=3", motion, scale_pga, pressure_times;
+  std::string tank = solver::SimulationConfig{}.tank.spec(), motion, scale_pga;
+  std::map<std::string, std::string> lists;  ///< list options by field name ("pressure_times": "2.3,2.7")
   bool count_only = false, paper_counts = false, force = false;
 };
 
@@ -115,7 +119,10 @@ void run_simulate(SimulateArgs& a) {
   }
   auto& c = a.cfg;
   c.tank = Tank::parse(a.tank);
-  if (!a.pressure_times.empty()) c.pressure_times = parse_list(a.pressure_times, "--pressure-times");
+  for (const auto& f : solver::config_fields())
+    if (const auto* m = std::get_if<std::vector<double> solver::SimulationConfig::*>(&f.member);
+        m && !a.lists[std::string(f.name)].empty())
+      c.** m = parse_list(a.lists[std::string(f.name)], f.option().c_str());
   if (a.count_only) {
     const auto e = solver::estimate(c);
     std::printf(
@@ -169,9 +176,33 @@ void run_simulate(SimulateArgs& a) {
 
 }  // namespace
 
+/// One option per field of SimulationConfig's table (config_fields.hpp), in its order: flags for booleans,
+/// the tank spec, the motion (with --scale-pga) and lists as text that run_simulate() reads.
+void add_config_options(CLI::App* sub, SimulateArgs& a) {
+  for (const auto& f : solver::config_fields()) {
+    const std::string opt = f.option(), help(f.help);
+    std::visit(
+        [&](auto mem) {
+          using T = std::remove_reference_t<decltype(a.cfg.*mem)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            sub->add_flag(opt, a.cfg.*mem, help);
+          } else if constexpr (std::is_same_v<T, Tank>) {
+            sub->add_option(opt, a.tank, help)->capture_default_str();
+          } else if constexpr (std::is_same_v<T, solver::Excitation>) {
+            sub->add_option(opt, a.motion, help);
+            sub->add_option("--scale-pga", a.scale_pga, "scale the record to this PGA (0.6g, 5.886, 300gal)");
+          } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+            sub->add_option(opt, a.lists[std::string(f.name)], help);
+          } else {
+            sub->add_option(opt, a.cfg.*mem, help)->capture_default_str();
+          }
+        },
+        f.member);
+  }
+}
+
 void add_solver_commands(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
-  auto& c = args->cfg;
   auto* sub =
       app.add_subcommand("simulate", "3D/2D WCSPH sloshing simulation of a rigid tank under base motion");
   sub->footer(
@@ -187,59 +218,9 @@ void add_solver_commands(CLI::App& app) {
       "Outputs in DIR: probes.csv (t_s,ag_m_s2,eta_pos_m,eta_neg_m,ke_J_per_kg,roof_force_N,base_shear_N,\n"
       "base_moment_Nm,mass_kg,dt_s), health.csv, pressure_t*.csv, pressure_series.csv, vtk/*.vtp, run.json,\n"
       "checkpoint.bin. A run killed or interrupted continues with the same command plus --resume.");
-  sub->add_option("--tank", args->tank, "tank spec: box:L=..,B=..,H=.. or cylinder:R=..,H=..")
-      ->capture_default_str();
-  sub->add_option("--fill", c.fill, "still-water depth D, m")->capture_default_str();
-  sub->add_option("--motion", args->motion,
-                  "record file (any format spectra reads), 'none', or harmonic:a0=0.02g,f=0.4");
-  sub->add_option("--scale-pga", args->scale_pga, "scale the record to this PGA (0.6g, 5.886, 300gal)");
-  sub->add_option("--dim", c.dim, "3, or 2 (x-z slice of a box)")->capture_default_str();
-  sub->add_option("--dx", c.dx, "particle spacing, m")->capture_default_str();
-  sub->add_option("--duration", c.duration, "simulated time, s")->capture_default_str();
-  sub->add_option("--start", c.start, "time offset into the motion, s")->capture_default_str();
-  sub->add_option("--output-dt", c.output_dt, "probe interval, s")->capture_default_str();
-  sub->add_option("--vtk-dt", c.vtk_dt, "VTK snapshot interval, s (0 = off)")->capture_default_str();
-  sub->add_option("--pressure-times", args->pressure_times,
-                  "times of wall pressure profiles, s: 2.3,2.7,3.0");
-  sub->add_option("--kernel", c.kernel, "cubic-spline | wendland-c2")->capture_default_str();
-  sub->add_option("--coefh", c.coefh, "h = coefh sqrt(dim) dx")->capture_default_str();
-  sub->add_option("--coefsound", c.coefsound, "c0 = coefsound sqrt(g D)")->capture_default_str();
-  sub->add_option("--alpha", c.alpha, "artificial viscosity coefficient")->capture_default_str();
-  sub->add_option("--viscosity-wall-factor", c.viscosity_wall_factor,
-                  "factor on the viscosity of liquid-wall pairs (DualSPHysics ViscoBoundFactor; 1 = paper)")
-      ->capture_default_str();
-  sub->add_option("--delta", c.delta, "delta-SPH density diffusion (Molteni & Colagrossi 2009), 0 = off")
-      ->capture_default_str();
-  sub->add_option("--shepard", c.shepard_every, "Shepard density filter every N steps (0 = off)")
-      ->capture_default_str();
-  sub->add_option("--xsph", c.xsph, "XSPH epsilon (0 = off)")->capture_default_str();
-  sub->add_option("--integrator", c.integrator, "predictor-corrector | symplectic")->capture_default_str();
-  sub->add_option("--tensile", c.tensile,
-                  "tensile correction (Monaghan 2000): auto (on with cubic-spline) | on | off")
-      ->capture_default_str();
-  sub->add_option("--precision", c.precision,
-                  "pair arithmetic: single (float, positions stay double) | double")
-      ->capture_default_str();
-  sub->add_option("--cfl", c.cfl, "Courant number")->capture_default_str();
-  sub->add_option("--boundary-layers", c.boundary_layers, "dynamic boundary layers (1 .. ceil(2h/dx))")
-      ->capture_default_str();
-  sub->add_option("--cylinder-liquid", c.cylinder_liquid,
-                  "cylinder liquid placement: rings (conforming to the ring walls) | cartesian (paper)")
-      ->capture_default_str();
-  sub->add_option("--probe-inset", c.probe_inset,
-                  "wall elevation lines this far inside the walls, m (0 = two smoothing lengths, 2h); a "
-                  "second line lies h further in, and probes.csv extrapolates both to the wall")
-      ->capture_default_str();
-  sub->add_option("--initial-tilt", c.initial_tilt, "initial first-mode wall amplitude A, m (free decay)")
-      ->capture_default_str();
-  sub->add_option("--threads", c.threads, "threads (0 = all cores)")->capture_default_str();
-  sub->add_option("--out", c.out_dir, "output folder")->capture_default_str();
-  auto* resume = sub->add_flag("--resume", c.resume, "continue from DIR/checkpoint.bin");
+  add_config_options(sub, *args);
   sub->add_flag("--force", args->force, "replace a run already in DIR (its run files are removed first)")
-      ->excludes(resume);
-  sub->add_option("--checkpoint-minutes", c.checkpoint_minutes, "wall minutes between checkpoints")
-      ->capture_default_str();
-  sub->add_flag("--quiet", c.quiet, "no progress line");
+      ->excludes(sub->get_option("--resume"));
   sub->add_flag("--count-only", args->count_only,
                 "print particle counts and the memory estimate, do not run");
   sub->add_flag("--paper-counts", args->paper_counts,

@@ -119,7 +119,8 @@ void preset_section(std::ostream& o, const Context& c, const Study& st, const st
 /// Where the wall elevation is read, the freeboard each case actually has, and the roof impact as peak and
 /// impulse; cases the resolution cannot resolve are named (solver.md section 3).
 void measurement_section(std::ostream& o, const Context& c, const Study& st) {
-  const double h = st.solver.coefh * std::sqrt(static_cast<double>(st.solver.dim)) * st.solver.dx;
+  const double h =
+      st.solver.config.coefh * std::sqrt(static_cast<double>(st.solver.config.dim)) * st.solver.config.dx;
   o << "<h2 id=measurements>Wall elevation, freeboard and roof impact</h2>\n";
   o << fmt::format(
       "<p>The wall elevation is read on vertical lines {0:.3f} m ({1}h, h = {2:.3f} m) and {3:.3f} m inside "
@@ -284,7 +285,8 @@ void add_report_task(TaskGraph& g, const StageEnv& env) {
            }
            o << "<p>Fig. 10 (3D views): VTK particle files for ParaView in OUT/cases/CASE/vtk/ when "
                 "solver.vtk_dt > 0 "
-             << (st.solver.vtk_dt > 0 ? "(on in this run)." : "(off in this run; --set solver.vtk_dt=0.1).")
+             << (st.solver.config.vtk_dt > 0 ? "(on in this run)."
+                                             : "(off in this run; --set solver.vtk_dt=0.1).")
              << "</p>\n";
            verify_section(o, verify.empty() ? c.out_dir() / "verify.json" : verify);
            o << kHow;

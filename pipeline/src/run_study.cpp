@@ -102,7 +102,7 @@ void print_plan(const Study& st, const TaskGraph& g, int threads, int per_case, 
       stderr,
       "slosh study: %s, preset %s: %zu tasks, %zu SPH cases (dx = %g m, up to %zu liquid particles), "
       "%d threads (%d per SPH case)\n",
-      st.name.c_str(), st.preset.c_str(), g.size(), cases, st.solver.dx, fluid_max, threads, per_case);
+      st.name.c_str(), st.preset.c_str(), g.size(), cases, st.solver.config.dx, fluid_max, threads, per_case);
   if (cases)
     std::fprintf(
         stderr,

@@ -1,12 +1,16 @@
 // The registry of scalar study settings: one line per key, typed conversion from TOML with named errors.
 #include "settings.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "slosh/common/error.hpp"
+#include "slosh/solver/config_fields.hpp"
 
 namespace slosh::pipeline::detail {
 
@@ -115,9 +119,95 @@ Field top(std::string key, T Study::*mem) {
                [mem](const Study& s) { return show(s.*mem); }};
 }
 
+template <class T>
+constexpr bool kStudyType = std::is_same_v<T, double> || std::is_same_v<T, int> || std::is_same_v<T, bool> ||
+                            std::is_same_v<T, std::string> || std::is_same_v<T, std::vector<double>>;
+
+/// Calls fn(member) for a field whose type a study key can hold; throws std::logic_error for the others.
+template <class Fn>
+auto with_study_member(const solver::ConfigField& f, Fn fn) {
+  return std::visit(
+      [&](auto mem) {
+        using T = std::remove_reference_t<decltype(std::declval<solver::SimulationConfig&>().*mem)>;
+        if constexpr (kStudyType<T>)
+          return fn(mem);
+        else
+          throw std::logic_error(fmt::format("solver field '{}': a study key cannot hold its type", f.name));
+        return decltype(fn(&solver::SimulationConfig::dx))();
+      },
+      f.member);
+}
+
+void set_config(solver::SimulationConfig& c, const solver::ConfigField& f, const toml::node& n,
+                const std::string& where) {
+  with_study_member(f, [&](auto mem) {
+    using T = std::remove_reference_t<decltype(c.*mem)>;
+    c.*mem = convert<T>(n, where);
+    return 0;
+  });
+}
+
+/// The study key solver.NAME of SimulationConfig's field NAME, set in Study::solver.config.
+Field config_key(const solver::ConfigField& f) {
+  const solver::ConfigField* row = &f;  // a row of the immutable table: lives as long as the program
+  with_study_member(f, [](auto) { return 0; });
+  return Field{
+      "solver." + std::string(f.name),
+      [row](Study& s, const toml::node& n, const std::string& w) { set_config(s.solver.config, *row, n, w); },
+      [row](const Study& s) {
+        return with_study_member(*row, [&](auto mem) { return show(s.solver.config.*mem); });
+      }};
+}
+
+// The report lists the solver keys in this order, kept so that reports compare across versions. The
+// study's own keys are defined here; the others come from SimulationConfig's field table (StudyUse::Key),
+// and a table key not named here follows the named ones in table order.
+constexpr std::array kSolverKeyOrder{"dim",
+                                     "dx",
+                                     "window",
+                                     "window_start",
+                                     "kernel",
+                                     "coefh",
+                                     "coefsound",
+                                     "alpha",
+                                     "viscosity_wall_factor",
+                                     "delta",
+                                     "shepard_every",
+                                     "xsph",
+                                     "integrator",
+                                     "cfl",
+                                     "boundary_layers",
+                                     "cylinder_liquid",
+                                     "probe_inset_h",
+                                     "output_dt",
+                                     "vtk_dt",
+                                     "pressure_times",
+                                     "checkpoint_minutes",
+                                     "concurrent_cases"};
+
+std::vector<Field> solver_fields() {
+  using SS = SolverSettings;
+  std::vector<Field> keys = {
+      field("solver.window", &Study::solver, &SS::window),
+      field("solver.window_start", &Study::solver, &SS::window_start),
+      field("solver.probe_inset_h", &Study::solver, &SS::probe_inset_h),
+      field("solver.pressure_times", &Study::solver, &SS::pressure_times),
+      field("solver.concurrent_cases", &Study::solver, &SS::concurrent_cases),
+  };
+  for (const auto& f : solver::config_fields())
+    if (f.study == solver::StudyUse::Key) keys.push_back(config_key(f));
+  const auto rank = [](const Field& f) {
+    const auto* at = std::find(kSolverKeyOrder.begin(), kSolverKeyOrder.end(), f.key.substr(7));
+    return at - kSolverKeyOrder.begin();
+  };
+  std::stable_sort(keys.begin(), keys.end(),
+                   [&](const Field& a, const Field& b) { return rank(a) < rank(b); });
+  return keys;
+}
+
 std::vector<Field> make_fields() {
   using S = Study;
-  return {
+  std::vector<Field> v = {
       top("study.name", &S::name),
       top("study.title", &S::title),
       top("study.description", &S::description),
@@ -132,34 +222,17 @@ std::vector<Field> make_fields() {
       field("processing.spectrum_periods", &S::processing, &ProcessingSettings::spectrum_periods),
       field("analytic.modes", &S::analytic, &AnalyticSettings::modes),
       field("analytic.damping", &S::analytic, &AnalyticSettings::damping),
-      field("solver.dim", &S::solver, &SolverSettings::dim),
-      field("solver.dx", &S::solver, &SolverSettings::dx),
-      field("solver.window", &S::solver, &SolverSettings::window),
-      field("solver.window_start", &S::solver, &SolverSettings::window_start),
-      field("solver.kernel", &S::solver, &SolverSettings::kernel),
-      field("solver.coefh", &S::solver, &SolverSettings::coefh),
-      field("solver.coefsound", &S::solver, &SolverSettings::coefsound),
-      field("solver.alpha", &S::solver, &SolverSettings::alpha),
-      field("solver.viscosity_wall_factor", &S::solver, &SolverSettings::viscosity_wall_factor),
-      field("solver.delta", &S::solver, &SolverSettings::delta),
-      field("solver.shepard_every", &S::solver, &SolverSettings::shepard_every),
-      field("solver.xsph", &S::solver, &SolverSettings::xsph),
-      field("solver.integrator", &S::solver, &SolverSettings::integrator),
-      field("solver.cfl", &S::solver, &SolverSettings::cfl),
-      field("solver.boundary_layers", &S::solver, &SolverSettings::boundary_layers),
-      field("solver.cylinder_liquid", &S::solver, &SolverSettings::cylinder_liquid),
-      field("solver.probe_inset_h", &S::solver, &SolverSettings::probe_inset_h),
-      field("solver.output_dt", &S::solver, &SolverSettings::output_dt),
-      field("solver.vtk_dt", &S::solver, &SolverSettings::vtk_dt),
-      field("solver.pressure_times", &S::solver, &SolverSettings::pressure_times),
-      field("solver.checkpoint_minutes", &S::solver, &SolverSettings::checkpoint_minutes),
-      field("solver.concurrent_cases", &S::solver, &SolverSettings::concurrent_cases),
-      field("periods.sph_free_decay", &S::periods, &PeriodSettings::sph_free_decay),
-      field("periods.damping_check", &S::periods, &PeriodSettings::damping_check),
-      field("periods.free_decay_amplitude", &S::periods, &PeriodSettings::free_decay_amplitude),
-      field("periods.free_decay_duration", &S::periods, &PeriodSettings::free_decay_duration),
-      field("outputs.plots", &S::outputs, &OutputSettings::plots),
   };
+  for (auto& f : solver_fields()) v.push_back(std::move(f));
+  for (auto& f : std::vector<Field>{
+           field("periods.sph_free_decay", &S::periods, &PeriodSettings::sph_free_decay),
+           field("periods.damping_check", &S::periods, &PeriodSettings::damping_check),
+           field("periods.free_decay_amplitude", &S::periods, &PeriodSettings::free_decay_amplitude),
+           field("periods.free_decay_duration", &S::periods, &PeriodSettings::free_decay_duration),
+           field("outputs.plots", &S::outputs, &OutputSettings::plots),
+       })
+    v.push_back(std::move(f));
+  return v;
 }
 
 }  // namespace
@@ -174,6 +247,24 @@ const Field* find_field(const std::string& key) {
     if (f.key == key) return &f;
   return nullptr;
 }
+
+}  // namespace slosh::pipeline::detail
+
+namespace slosh::pipeline {
+
+solver::SimulationConfig study_solver_defaults() {
+  solver::SimulationConfig c;
+  for (const auto& f : solver::config_fields())
+    if (!f.study_default.empty()) {
+      const auto doc = toml::parse("v = " + std::string(f.study_default));
+      detail::set_config(c, f, *doc.get("v"), fmt::format("study default of solver.{}", f.name));
+    }
+  return c;
+}
+
+}  // namespace slosh::pipeline
+
+namespace slosh::pipeline::detail {
 
 void set_synth_field(SynthRecipe& r, const std::string& key, const toml::node& n, const std::string& where) {
   const std::string w = where + "." + key;

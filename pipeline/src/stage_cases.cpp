@@ -25,7 +25,7 @@ struct ProbeLines {
 };
 ProbeLines probe_lines(const Tank& t, const SolverSettings& s) {
   ProbeLines p;
-  p.h = s.coefh * std::sqrt(static_cast<double>(s.dim)) * s.dx;
+  p.h = s.config.smoothing_length();
   p.wall = t.half_extent_x();
   p.inner = p.wall - s.probe_inset_h * p.h;
   p.outer = p.inner - p.h;
@@ -59,28 +59,13 @@ TimeSeries slice(const TimeSeries& a, const Window& w) {
   return s;
 }
 
+/// The study's solver configuration for one tank and fill: every solver.NAME key (SolverSettings::config),
+/// the probe lines from solver.probe_inset_h; the stages add the motion, window and pressure times.
 solver::SimulationConfig base_config(const Tank& tank, double fill, const SolverSettings& s) {
-  solver::SimulationConfig c;
+  solver::SimulationConfig c = s.config;
   c.tank = tank;
   c.fill = fill;
-  c.dim = s.dim;
-  c.dx = s.dx;
-  c.kernel = s.kernel;
-  c.coefh = s.coefh;
-  c.coefsound = s.coefsound;
-  c.alpha = s.alpha;
-  c.viscosity_wall_factor = s.viscosity_wall_factor;
-  c.delta = s.delta;
-  c.shepard_every = s.shepard_every;
-  c.xsph = s.xsph;
-  c.integrator = s.integrator;
-  c.cfl = s.cfl;
-  c.boundary_layers = s.boundary_layers;
-  c.cylinder_liquid = s.cylinder_liquid;
   c.probe_inset = s.probe_inset_h * c.smoothing_length();
-  c.output_dt = s.output_dt;
-  c.vtk_dt = s.vtk_dt;
-  c.checkpoint_minutes = s.checkpoint_minutes;
   c.quiet = true;
   return c;
 }
@@ -248,19 +233,19 @@ json run_compare(Context& c, const Study& st, const CaseId& k) {
   const double sph_wall_max = max_of({"eta_wall_pos_m", "eta_wall_neg_m"});
   const double roof_max = max_of({"roof_force_peak_N"});
   // The largest impulse of the roof over any window of about 0.05 s (whole output intervals).
-  const double out_dt = st.solver.output_dt;
+  const double out_dt = st.solver.config.output_dt;
   const auto k_int = static_cast<std::size_t>(std::max(1L, std::lround(0.05 / out_dt)));
   const double impulse = max_window_sum(sp.col("roof_impulse_Ns"), k_int);
   const double r_pos = pearson(s_pos, a_pos), r_neg = pearson(s_neg, a_neg);
   auto safe = [](double v) { return std::isfinite(v) ? json(v) : json(); };
   const double freeboard = sph.at("freeboard_m").get<double>(), h = sph.at("h_m").get<double>();
   json flags = json::array();
-  if (const std::string why = resolution_limit(freeboard, h, st.solver.dx); !why.empty())
+  if (const std::string why = resolution_limit(freeboard, h, st.solver.config.dx); !why.empty())
     flags.push_back({{"cell", "roof"}, {"why", why}});
-  if (sph_wall_max < 0.5 * st.solver.dx)
+  if (sph_wall_max < 0.5 * st.solver.config.dx)
     flags.push_back({{"cell", "amplitude"},
-                     {"why", fmt::format("not resolved at dx = {} m: amplitude {:.3f} m < dx/2", st.solver.dx,
-                                         sph_wall_max)}});
+                     {"why", fmt::format("not resolved at dx = {} m: amplitude {:.3f} m < dx/2",
+                                         st.solver.config.dx, sph_wall_max)}});
   return {{"corr_pos", safe(r_pos)},
           {"corr_neg", safe(r_neg)},
           {"samples", t.size()},
@@ -361,9 +346,13 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
     const json base = {{"tank", st.tank(k.tank).tank.spec()}, {"fill", k.fill}, {"motion", k.motion}};
     json ain = base;
     ain["analytic"] = {{"modes", st.analytic.modes}, {"damping", st.analytic.damping}};
-    ain["probe"] = {{"dx", st.solver.dx},         {"coefh", st.solver.coefh},
-                    {"dim", st.solver.dim},       {"inset_h", st.solver.probe_inset_h},
-                    {"window", st.solver.window}, {"window_start", st.solver.window_start}};
+    const auto& sc = st.solver.config;
+    ain["probe"] = {{"dx", sc.dx},
+                    {"coefh", sc.coefh},
+                    {"dim", sc.dim},
+                    {"inset_h", st.solver.probe_inset_h},
+                    {"window", st.solver.window},
+                    {"window_start", st.solver.window_start}};
     g.add({.id = "analytic/" + k.id(),
            .kind = "analytic",
            .deps = {"motion/" + k.motion},
@@ -384,7 +373,7 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
     g.add({.id = "compare/" + k.id(),
            .kind = "compare",
            .deps = {"analytic/" + k.id(), "sph/" + k.id()},
-           .inputs = {{"case", base}, {"dx", st.solver.dx}, {"output_dt", st.solver.output_dt}},
+           .inputs = {{"case", base}, {"dx", st.solver.config.dx}, {"output_dt", st.solver.config.output_dt}},
            .version = "2",
            .run = [st, k](Context& c) { return run_compare(c, st, k); }});
   }

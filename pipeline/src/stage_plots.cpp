@@ -72,7 +72,8 @@ json fig4(Context& c, const Study& st) {
 
 json fig_wall(Context& c, const Study& st, const TankSpec& t, double fill, const std::string& name) {
   Figure f;
-  const double h = st.solver.coefh * std::sqrt(static_cast<double>(st.solver.dim)) * st.solver.dx;
+  const double h =
+      st.solver.config.coefh * std::sqrt(static_cast<double>(st.solver.config.dim)) * st.solver.config.dx;
   f.title = fmt::format(
       "Wall elevation {:.3f} m ({}h) inside the +x wall, {} tank, fill {} m: SPH vs analytic at the same x",
       st.solver.probe_inset_h * h, st.solver.probe_inset_h, t.label, fill);

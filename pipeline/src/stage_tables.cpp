@@ -66,7 +66,8 @@ std::string show(const Cell& x, int digits, double scale = 1.0) {
 
 /// "0.638 m (2h)": where the study reads the wall elevation.
 std::string probe_where(const Study& s) {
-  const double h = s.solver.coefh * std::sqrt(static_cast<double>(s.solver.dim)) * s.solver.dx;
+  const double h =
+      s.solver.config.coefh * std::sqrt(static_cast<double>(s.solver.config.dim)) * s.solver.config.dx;
   return fmt::format("{:.3f} m ({}h)", s.solver.probe_inset_h * h, s.solver.probe_inset_h);
 }
 

@@ -94,7 +94,7 @@ void Study::validate() const {
     const std::string w = fmt::format("{}:{}: [[tank]] '{}'", fname, t.line, t.name);
     if (!safe_name(t.name)) throw InputError(fmt::format("{}: name: use letters, digits and _ only", w));
     if (!names.insert(t.name).second) throw InputError(fmt::format("{}: name given twice", w));
-    if (solver.dim == 2 && !t.tank.is_box())
+    if (solver.config.dim == 2 && !t.tank.is_box())
       throw InputError(fmt::format("{} = 2 is the x-z slice of a box; tank '{}' (line {}) is a cylinder",
                                    at_key("solver.dim"), t.name, t.line));
   }
@@ -147,8 +147,8 @@ void Study::validate_settings() const {
   if (processing.filter_high_hz < 0) fail("processing.filter_high_hz", "must be >= 0 (0 = off)");
   if (analytic.modes < 1 || analytic.modes > 200) fail("analytic.modes", "1..200");
   if (!(analytic.damping >= 0.0 && analytic.damping < 1.0)) fail("analytic.damping", "in [0, 1)");
-  if (solver.dim != 2 && solver.dim != 3) fail("solver.dim", "2 or 3");
-  if (!(solver.dx > 0.0)) fail("solver.dx", "must be positive (m)");
+  if (solver.config.dim != 2 && solver.config.dim != 3) fail("solver.dim", "2 or 3");
+  if (!(solver.config.dx > 0.0)) fail("solver.dx", "must be positive (m)");
   if (!(solver.probe_inset_h >= 1.0 && solver.probe_inset_h <= 10.0))
     fail("solver.probe_inset_h", "must be in [1, 10] smoothing lengths (default 2)");
   if (!(solver.window >= 0.0)) fail("solver.window", "must be >= 0 s (0 = the whole record)");
@@ -158,7 +158,7 @@ void Study::validate_settings() const {
     if (solver.window_start.empty() || *end != '\0' || !(v >= 0.0) || !std::isfinite(v))
       fail("solver.window_start", "\"auto\" or seconds >= 0");
   }
-  if (!(solver.output_dt > 0.0)) fail("solver.output_dt", "must be positive (s)");
+  if (!(solver.config.output_dt > 0.0)) fail("solver.output_dt", "must be positive (s)");
   for (double t : solver.pressure_times)
     if (!(t >= 0.0)) fail("solver.pressure_times", fmt::format("{} s must be >= 0", t));
   if (solver.concurrent_cases < 1) fail("solver.concurrent_cases", "at least 1");

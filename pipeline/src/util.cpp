@@ -136,14 +136,15 @@ std::string num(double v, int digits) {
 
 std::string resolution_notes(const Study& s) {
   const auto& v = s.solver;
-  const double h = v.coefh * std::sqrt(static_cast<double>(v.dim)) * v.dx;
+  const auto& sc = s.solver.config;
+  const double h = sc.coefh * std::sqrt(static_cast<double>(sc.dim)) * sc.dx;
   std::string n = fmt::format(
       "SPH: {}D, dx = {} m (paper 0.05 m), h = {:.3f} m, window {} s starting {}; alpha = {}, delta-SPH {}. ",
-      v.dim, v.dx, h, v.window > 0 ? fmt::format("{}", v.window) : std::string("= whole record"),
+      sc.dim, sc.dx, h, v.window > 0 ? fmt::format("{}", v.window) : std::string("= whole record"),
       v.window_start == "auto" ? std::string("1 s before 5 % Arias intensity")
                                : v.window_start + " s into the record",
-      v.alpha, v.delta > 0 ? fmt::format("delta = {}", v.delta) : std::string("off"));
-  if (v.dx > 0.05 + 1e-12) {
+      sc.alpha, sc.delta > 0 ? fmt::format("delta = {}", sc.delta) : std::string("off"));
+  if (sc.dx > 0.05 + 1e-12) {
     const double freeboard = 0.15;
     n += fmt::format(
         "Cannot resolve: features smaller than about 2h = {:.2f} m - the 0.15 m freeboard at 95 % fill is "
@@ -155,7 +156,7 @@ std::string resolution_notes(const Study& s) {
         "nu ~ alpha h c0 / 10, solver.md section 1): expect lower SPH peaks and a faster decay than the "
         "analytic "
         "model (0.5 % damping).",
-        2 * h, freeboard / v.dx, v.dx / 2);
+        2 * h, freeboard / sc.dx, sc.dx / 2);
   }
   return n;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "slosh/common/io.hpp"
+#include "slosh/solver/config_fields.hpp"
 
 namespace slosh::solver::detail {
 
@@ -202,7 +203,8 @@ void write_pvd(const std::filesystem::path& path, const std::vector<std::pair<do
 
 std::string physics_fingerprint(const SimulationConfig& c) {
   nlohmann::json j = c.result_json();
-  for (const char* k : {"duration_s", "vtk_dt_s", "pressure_times_s"}) j.erase(k);
+  for (const auto& f : config_fields())
+    if (f.affects == Affects::ResumableResult) j.erase(std::string(f.json));
   return j.dump();
 }
 

@@ -37,7 +37,8 @@ void write_vtp(const std::filesystem::path& path, const Snapshot& s);
 void write_pvd(const std::filesystem::path& path, const std::vector<std::pair<double, std::string>>& files);
 
 /// A stable description of the physics of a run (SimulationConfig::result_json() without the fields a resume
-/// may change); a checkpoint only resumes a run with the same one.
+/// may change, Affects::ResumableResult in config_fields.hpp); a checkpoint only resumes a run with the same
+/// one.
 std::string physics_fingerprint(const SimulationConfig& c);
 
 }  // namespace slosh::solver::detail

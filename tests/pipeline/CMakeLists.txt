@@ -2,6 +2,11 @@
 slosh_add_test(test_pipeline_dag SOURCES test_dag.cpp test_dag_degraded.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_dag_shared SOURCES test_dag_shared.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline LABEL unit)
+# SimulationConfig's field table against to_json, the simulate options (through the executable) and the
+# study keys.
+slosh_add_test(test_config_fields SOURCES test_config_fields.cpp LIBS slosh::pipeline LABEL unit)
+target_compile_definitions(test_config_fields PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>")
+add_dependencies(test_config_fields slosh)
 # Internals of the distributed runs: the MpiExecutor's scheduler, the ETA over ranks, --shard parsing.
 slosh_add_test(test_pipeline_distribute SOURCES test_distribute.cpp LIBS slosh::pipeline LABEL unit)
 target_include_directories(test_pipeline_distribute PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src

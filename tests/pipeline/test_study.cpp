@@ -55,16 +55,16 @@ TEST_CASE("study: the bundled paper study parses with every preset") {
     CHECK(s.motion("banjaluka").synth->distance_km == 7.0);
     CHECK(s.processing.spectrum_damping == 0.005);
   }
-  CHECK(parse_study(file, {.preset = "paper"}).solver.dx == 0.05);
-  CHECK(parse_study(file, {.preset = "quick"}).solver.dx > 0.05);
+  CHECK(parse_study(file, {.preset = "paper"}).solver.config.dx == 0.05);
+  CHECK(parse_study(file, {.preset = "quick"}).solver.config.dx > 0.05);
 }
 
 TEST_CASE("study: defaults, a preset and --set overrides apply in that order") {
   Study s = parse_study_text(kMinimal, "s.toml", {.preset = "paper"});
-  CHECK(s.solver.dx == 0.05);  // the preset overrides the file
+  CHECK(s.solver.config.dx == 0.05);  // the preset overrides the file
   s = parse_study_text(kMinimal, "s.toml",
                        {.preset = "paper", .overrides = {"solver.dx=0.1", "solver.dx = 0.12"}});
-  CHECK(s.solver.dx == 0.12);  // the last --set wins
+  CHECK(s.solver.config.dx == 0.12);  // the last --set wins
   s = parse_study_text(kMinimal, "s.toml",
                        {.overrides = {"fills.cases=[1.0, 2.5]", "motion.kobe.file=other.AT2",
                                       "motion.kobe.fallback.synth.seed=9", "processing.scale_pga=0.3g",
@@ -86,10 +86,10 @@ dx = 0.4
 window = 1.5
 )";
   const Study s = parse_study_text(text, "s.toml", {.preset = "tiny"});
-  CHECK(s.solver.dx == 0.4);
+  CHECK(s.solver.config.dx == 0.4);
   CHECK(s.solver.window == 1.5);
   CHECK(s.preset_notes["tiny"] == "for this test");
-  CHECK(parse_study_text(text, "s.toml", {.preset = "quick"}).solver.dx != 0.4);
+  CHECK(parse_study_text(text, "s.toml", {.preset = "quick"}).solver.config.dx != 0.4);
 }
 
 TEST_CASE("study errors name the file, line and key") {

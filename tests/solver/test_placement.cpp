@@ -7,6 +7,7 @@
 #include <set>
 
 #include "probe_io.hpp"
+#include "slosh/solver/config_fields.hpp"
 #include "slosh/solver/simulation.hpp"
 #include "sph.hpp"
 
@@ -153,9 +154,11 @@ TEST_CASE("force window: peak and impulse of a synthetic force series") {
 }
 
 TEST_CASE("config: to_json names every field of SimulationConfig") {
-  // A field added to SimulationConfig but not to to_json() (and so to every hash and simulation id) fails
-  // here: the JSON holds each field once plus the derived h_m, c0_m_s and motion_detail.
+  // A field added to SimulationConfig without its row in the field table (and so missing from to_json(),
+  // every hash and simulation id) fails here: the JSON holds each field once plus the derived h_m, c0_m_s
+  // and motion_detail.
   const SimulationConfig c;
+  CHECK(config_fields().size() == field_count<SimulationConfig>());  // a row per field (config_fields.hpp)
   const auto j = c.to_json();
   CHECK(j.size() == field_count<SimulationConfig>() + 3);
   const auto r = c.result_json();

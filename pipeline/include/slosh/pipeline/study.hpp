@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include "slosh/common/tank.hpp"
+#include "slosh/solver/simulation.hpp"
 
 namespace slosh::pipeline {
 
@@ -79,31 +80,21 @@ struct AnalyticSettings {
   double damping = 0.005;  ///< modal damping, fraction of critical (water, EN 1998-4)
 };
 
-/// SPH settings (a subset of solver::SimulationConfig, plus the window and the case scheduling).
+/// The study's default solver configuration: SimulationConfig's defaults with the study defaults of its
+/// field table (solver/config_fields.hpp) where they differ (pipeline/src/settings.cpp).
+solver::SimulationConfig study_solver_defaults();
+
+/// SPH settings: the study keys solver.NAME of SimulationConfig's fields (StudyUse::Key in its field table),
+/// plus the keys only a study has (the window, the probe lines, the pressure times, the case scheduling).
 struct SolverSettings {
-  int dim = 3;
-  double dx = 0.05;                   ///< m (paper: 0.05)
+  /// Every solver.NAME key of the field table lands here; base_config() adds the case (tank, fill, motion).
+  solver::SimulationConfig config = study_solver_defaults();
   double window = 0.0;                ///< simulated duration, s (0 = the whole processed record)
   std::string window_start = "auto";  ///< "auto" (1 s before 5 % Arias intensity) or seconds into the record
-  std::string kernel = "cubic-spline";
-  double coefh = 0.92;
-  double coefsound = 35.0;
-  double alpha = 0.1;                  ///< artificial viscosity (paper: 0.1)
-  double viscosity_wall_factor = 1.0;  ///< factor on the viscosity of liquid-wall pairs (paper: 1)
-  double delta = 0.0;                  ///< delta-SPH density diffusion (paper: off)
-  int shepard_every = 30;
-  double xsph = 0.5;
-  std::string integrator = "predictor-corrector";
-  double cfl = 0.2;
-  int boundary_layers = 2;
-  std::string cylinder_liquid = "rings";  ///< "rings" | "cartesian" (the paper's; solver.md 2)
   /// Wall elevation lines this many smoothing lengths inside the walls (solver.md 3: 2h, clear of the
   /// layer that dynamic boundary particles pin; a second line lies h further in, for the wall extrapolation).
   double probe_inset_h = 2.0;
-  double output_dt = 0.01;  ///< probe interval, s
-  double vtk_dt = 0.0;      ///< VTK snapshot interval, s (0 = off; paper Fig. 10 needs it)
   std::vector<double> pressure_times{2.3, 2.7, 3.0};  ///< s from the window start (paper Figs. 15, 16)
-  double checkpoint_minutes = 5.0;
   int concurrent_cases = 1;  ///< SPH cases at once (each gets threads / concurrent_cases threads)
 };
 

@@ -51,7 +51,8 @@ struct Excitation {
   double peak(double t0, double t1) const;
 };
 
-/// Every option of `slosh simulate`; defaults are the paper's (SPHysics) settings. Call validate().
+/// Every option of `slosh simulate`; defaults are the paper's (SPHysics) settings. Call validate(). Each
+/// field has a row in config_fields.hpp's table (its JSON key, option, check, study use): add one with it.
 struct SimulationConfig {
   // --- problem
   Tank tank;                  ///< default box:L=3,B=3,H=3
@@ -116,7 +117,8 @@ struct SimulationConfig {
   bool track_displacement = false;   ///< keep initial positions; health.csv then reports the max displacement
   double max_memory_fraction = 0.8;  ///< refuse runs whose estimate exceeds this fraction of physical memory
 
-  /// Throws InputError naming the field ("dx: must be positive ...").
+  /// Throws InputError naming the field ("dx: must be positive ..."): each row's check of config_fields(), in
+  /// the table's order.
   void validate() const;
   /// The smoothing length h, m.
   double smoothing_length() const;
@@ -127,8 +129,9 @@ struct SimulationConfig {
   /// Every field by name, with units ("dx_m"), plus the derived h_m and c0_m_s and the excitation's details
   /// ("motion_detail": kind, parameters, sample count, dt and a checksum of the samples): run.json "config".
   nlohmann::json to_json() const;
-  /// to_json() without the fields that cannot change a run's result (threads, out_dir, resume,
-  /// checkpoint_minutes, quiet, max_memory_fraction): what hashes, simulation ids and checkpoints compare.
+  /// to_json() without the fields that cannot change a run's result (Affects::Nothing in the table: threads,
+  /// out_dir, resume, checkpoint_minutes, quiet, max_memory_fraction): what hashes, simulation ids and
+  /// checkpoints compare.
   nlohmann::json result_json() const;
 };
 
