@@ -107,6 +107,7 @@ TEST_CASE("config table: every study-key field is a study key that sets the solv
     auto after = s.solver.config.to_json();
     CHECK(after.at(std::string(f.json)) == expect);
     after[std::string(f.json)] = before.at(std::string(f.json));
+    for (const char* derived : {"h_m", "c0_m_s"}) after[derived] = before.at(derived);
     CHECK(after == before);  // that field alone
     // The study's default is SimulationConfig's unless the row gives its own (and says why).
     if (f.study_default.empty())
