@@ -73,6 +73,11 @@ std::vector<ConfigField> problem_fields() {
        .study = StudyUse::PerCase,
        .study_note = "each [[motion]] after processing (none for free-decay runs)",
        .cli = "--motion"},
+  };
+}
+
+std::vector<ConfigField> resolution_fields() {
+  return {
       {.name = "dim",
        .member = &C::dim,
        .json = "dim",
@@ -162,7 +167,8 @@ std::vector<ConfigField> output_fields() {
 const std::vector<ConfigField>& config_fields() {
   static const std::vector<ConfigField> all = [] {  // immutable after first use
     std::vector<ConfigField> v = problem_fields();
-    for (auto part : {output_fields(), detail::formulation_fields(), detail::execution_fields()})
+    for (auto part :
+         {resolution_fields(), output_fields(), detail::formulation_fields(), detail::execution_fields()})
       v.insert(v.end(), part.begin(), part.end());
     return v;
   }();

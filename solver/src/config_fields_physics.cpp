@@ -201,7 +201,9 @@ std::vector<ConfigField> formulation_fields() {
   return v;
 }
 
-std::vector<ConfigField> execution_fields() {
+namespace {
+
+std::vector<ConfigField> resource_fields() {
   return {
       {.name = "threads",
        .member = &C::threads,
@@ -237,6 +239,11 @@ std::vector<ConfigField> execution_fields() {
        .study = StudyUse::PerCase,
        .study_note = "OUT/cases/CASE, OUT/freedecay/TANK-FILL",
        .cli = "--out"},
+  };
+}
+
+std::vector<ConfigField> run_fields() {
+  return {
       {.name = "resume",
        .member = &C::resume,
        .json = "resume",
@@ -258,6 +265,14 @@ std::vector<ConfigField> execution_fields() {
        .study = StudyUse::Default,
        .study_note = "a diagnostic of slosh simulate and slosh verify"},
   };
+}
+
+}  // namespace
+
+std::vector<ConfigField> execution_fields() {
+  std::vector<ConfigField> v = resource_fields();
+  for (auto& f : run_fields()) v.push_back(std::move(f));
+  return v;
 }
 
 }  // namespace slosh::solver::detail
