@@ -2,9 +2,9 @@
 #include "settings.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -162,28 +162,10 @@ Field config_key(const solver::ConfigField& f) {
 // The report lists the solver keys in this order, kept so that reports compare across versions. The
 // study's own keys are defined here; the others come from SimulationConfig's field table (StudyUse::Key),
 // and a table key not named here follows the named ones in table order.
-constexpr std::array kSolverKeyOrder{"dim",
-                                     "dx",
-                                     "window",
-                                     "window_start",
-                                     "kernel",
-                                     "coefh",
-                                     "coefsound",
-                                     "alpha",
-                                     "viscosity_wall_factor",
-                                     "delta",
-                                     "shepard_every",
-                                     "xsph",
-                                     "integrator",
-                                     "cfl",
-                                     "boundary_layers",
-                                     "cylinder_liquid",
-                                     "probe_inset_h",
-                                     "output_dt",
-                                     "vtk_dt",
-                                     "pressure_times",
-                                     "checkpoint_minutes",
-                                     "concurrent_cases"};
+constexpr std::string_view kSolverKeyOrder =
+    " dim dx window window_start kernel coefh coefsound alpha viscosity_wall_factor delta shepard_every xsph "
+    "integrator cfl boundary_layers cylinder_liquid probe_inset_h output_dt vtk_dt pressure_times "
+    "checkpoint_minutes concurrent_cases ";
 
 std::vector<Field> solver_fields() {
   using SS = SolverSettings;
@@ -197,8 +179,7 @@ std::vector<Field> solver_fields() {
   for (const auto& f : solver::config_fields())
     if (f.study == solver::StudyUse::Key) keys.push_back(config_key(f));
   const auto rank = [](const Field& f) {
-    const auto* at = std::find(kSolverKeyOrder.begin(), kSolverKeyOrder.end(), f.key.substr(7));
-    return at - kSolverKeyOrder.begin();
+    return kSolverKeyOrder.find(" " + f.key.substr(7) + " ");  // npos (last) when not named
   };
   std::stable_sort(keys.begin(), keys.end(),
                    [&](const Field& a, const Field& b) { return rank(a) < rank(b); });
