@@ -41,13 +41,16 @@ slosh_fuzz_target(record_esm fuzz_record.cpp LIBS slosh::spectra DEFINE SLOSH_FU
 slosh_fuzz_target(record_text fuzz_record.cpp LIBS slosh::spectra DEFINE SLOSH_FUZZ_FORMAT=TwoColumn)
 slosh_fuzz_target(tank fuzz_tank.cpp)
 slosh_fuzz_target(periods fuzz_periods.cpp LIBS slosh::spectra)
-# The excitation and study parsers, from their sources: solver/src/config.cpp (Excitation::parse,
-# SimulationConfig::validate) and the study-file sources of slosh::pipeline.
-slosh_fuzz_target(excitation fuzz_excitation.cpp SOURCES ${PROJECT_SOURCE_DIR}/solver/src/config.cpp
+# The excitation and study parsers, from their sources: solver/src/config*.cpp (Excitation::parse,
+# SimulationConfig::validate and its field table, which the study's solver keys also come from) and the
+# study-file sources of slosh::pipeline.
+set(config_sources config.cpp config_fields.cpp config_fields_physics.cpp)
+list(TRANSFORM config_sources PREPEND ${PROJECT_SOURCE_DIR}/solver/src/)
+slosh_fuzz_target(excitation fuzz_excitation.cpp SOURCES ${config_sources}
                   LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
 set(study_sources study.cpp settings.cpp study_model.cpp presets.cpp)
 list(TRANSFORM study_sources PREPEND ${PROJECT_SOURCE_DIR}/pipeline/src/)
-slosh_fuzz_target(study fuzz_study.cpp SOURCES ${study_sources}
+slosh_fuzz_target(study fuzz_study.cpp SOURCES ${study_sources} ${config_sources}
                   LIBS slosh::spectra tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 get_property(exes GLOBAL PROPERTY SLOSH_FUZZ_EXES)
@@ -55,7 +58,8 @@ foreach(exe ${exes})
   if(exe MATCHES "excitation$")
     target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/solver/include)
   elseif(exe MATCHES "study$")
-    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/src)
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/src
+                                              ${PROJECT_SOURCE_DIR}/solver/include)
   endif()
 endforeach()
 add_custom_target(fuzz_all DEPENDS ${exes})
