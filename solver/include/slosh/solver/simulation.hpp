@@ -52,7 +52,8 @@ struct Excitation {
 };
 
 /// Every option of `slosh simulate`; defaults are the paper's (SPHysics) settings. Call validate(). Each
-/// field has a row in config_fields.hpp's table (its JSON key, option, check, study use): add one with it.
+/// field has a row in its field table (config_fields.hpp; rows in solver/src/config_fields*.cpp: JSON key,
+/// option, check, study use): add one with it.
 struct SimulationConfig {
   // --- problem
   Tank tank;                  ///< default box:L=3,B=3,H=3
