@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -46,14 +47,14 @@ Motion load_motion(const MotionArgs& a) {
 
 // ---- periods -------------------------------------------------------------------------------------
 struct PeriodsArgs {
-  std::string tank, fills, out;
+  std::string tank, out;
+  std::vector<double> fills;  ///< m
   int modes = 3;
   bool json = false;
 };
 
 void run_periods(const PeriodsArgs& a) {
   const Tank tank = Tank::parse(a.tank);
-  const auto fills = parse_list(a.fills, "--fills");
   std::string text;
   nlohmann::json j{{"tank", tank.spec()}, {"fills", nlohmann::json::array()}};
   text +=
@@ -63,7 +64,7 @@ void run_periods(const PeriodsArgs& a) {
                 "but not excited\n"
               : "# cylinder: mode n is the n-th zero of J1' (cos(theta) family, all excited by x motion)\n";
   text += "depth_m,fill_ratio,mode,omega_rad_s,period_s\n";
-  for (double d : fills) {
+  for (double d : a.fills) {
     const auto modes = an::natural_modes(tank, d, a.modes);
     nlohmann::json f{{"depth_m", d}, {"fill_ratio", d / tank.height}, {"modes", nlohmann::json::array()}};
     for (const auto& m : modes) {
@@ -85,7 +86,7 @@ struct HistoryArgs {
   double fill = 0.0, damping = 0.005;
   int modes = 8;
   MotionArgs motion;
-  std::vector<std::string> eta_at, pressure_at;  // "X,Y" and "X,Y,Z", m
+  std::vector<std::vector<double>> eta_at, pressure_at;  // X,Y and X,Y,Z, m
 };
 
 // DIR/points.csv: eta at each --eta-at point and impulsive/convective pressure at each --pressure-at point.
@@ -93,15 +94,14 @@ void write_points(const HistoryArgs& a, const Tank& tank, const TimeSeries& ag, 
                   const std::filesystem::path& file) {
   std::vector<std::string> names;
   std::vector<std::vector<double>> cols;
-  for (const auto& e : a.eta_at) {
-    const auto v = parse_list(e, "--eta-at");
-    if (v.size() != 2) throw InputError(fmt::format("--eta-at '{}': expected X,Y in m", e));
+  for (const auto& v : a.eta_at) {
+    if (v.size() != 2) throw InputError(fmt::format("--eta-at '{}': expected X,Y in m", fmt::join(v, ",")));
     names.push_back(fmt::format("eta_m@x={};y={}", v[0], v[1]));
     cols.push_back(an::wall_elevation(tank, a.fill, ag, opt, v[0], v[1]));
   }
-  for (const auto& e : a.pressure_at) {
-    const auto v = parse_list(e, "--pressure-at");
-    if (v.size() != 3) throw InputError(fmt::format("--pressure-at '{}': expected X,Y,Z in m", e));
+  for (const auto& v : a.pressure_at) {
+    if (v.size() != 3)
+      throw InputError(fmt::format("--pressure-at '{}': expected X,Y,Z in m", fmt::join(v, ",")));
     auto p = an::pressure_history(tank, a.fill, ag, opt, v[0], v[1], v[2]);
     names.push_back(fmt::format("p_impulsive_Pa@x={};y={};z={}", v[0], v[1], v[2]));
     cols.push_back(std::move(p.impulsive));
@@ -198,8 +198,8 @@ void run_history(const HistoryArgs& a) {
   if (!a.eta_at.empty() || !a.pressure_at.empty()) {
     write_points(a, tank, m.record.accel, opt, dir / "points.csv");
     j["points_csv"] = (dir / "points.csv").string();
-    j["eta_at"] = a.eta_at;
-    j["pressure_at"] = a.pressure_at;
+    for (const auto& v : a.eta_at) j["eta_at"].push_back(fmt::format("{}", fmt::join(v, ",")));
+    for (const auto& v : a.pressure_at) j["pressure_at"].push_back(fmt::format("{}", fmt::join(v, ",")));
   }
   write_text_atomic(dir / "analytic.json", j.dump(2) + "\n");
   std::printf(
@@ -292,7 +292,7 @@ void add_analytic_commands(CLI::App& app) {
       app.add_subcommand("periods", "natural sloshing periods of a tank at several fill depths (Table 2)");
   p->footer("Example: slosh periods --tank cylinder:R=1.744,H=3 --fills 1.0,2.0,2.55,2.85");
   p->add_option("--tank", pa->tank, "tank spec: box:L=3,B=3,H=3 or cylinder:R=1.744,H=3")->required();
-  p->add_option("--fills", pa->fills, "comma list of liquid depths, m")->required();
+  p->add_option("--fills", pa->fills, "comma list of liquid depths, m")->required()->delimiter(',');
   p->add_option("--modes", pa->modes, "modes per depth (box: n = 1..N incl. unexcited even n)")
       ->capture_default_str();
   p->add_flag("--json", pa->json, "JSON instead of CSV");
@@ -317,11 +317,14 @@ void add_analytic_commands(CLI::App& app) {
   an_cmd->add_option("--damping", ha->damping, "modal damping ratio")->capture_default_str();
   an_cmd->add_option("--modes", ha->modes, "number of convective modes")->capture_default_str();
   an_cmd->add_option("--out", ha->out, "output folder")->capture_default_str();
-  an_cmd->add_option("--eta-at", ha->eta_at,
-                     "also write eta at plan point X,Y (m) to DIR/points.csv (repeatable)");
-  an_cmd->add_option(
-      "--pressure-at", ha->pressure_at,
-      "also write impulsive and convective pressure at X,Y,Z (m) to DIR/points.csv (repeatable)");
+  an_cmd
+      ->add_option("--eta-at", ha->eta_at,
+                   "also write eta at plan point X,Y (m) to DIR/points.csv (repeatable)")
+      ->delimiter(',');
+  an_cmd
+      ->add_option("--pressure-at", ha->pressure_at,
+                   "also write impulsive and convective pressure at X,Y,Z (m) to DIR/points.csv (repeatable)")
+      ->delimiter(',');
 
   auto* ms = an_cmd->add_subcommand("masses",
                                     "impulsive/convective masses and heights: exact series and code models");

@@ -1,4 +1,4 @@
-// `slosh verify`: the verification harness (issue 7; slosh::pipeline, verify.hpp).
+// `slosh verify`: the verification harness (slosh::pipeline_verify, verify.hpp).
 #include <cstdio>
 #include <memory>
 #include <string>

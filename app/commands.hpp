@@ -56,6 +56,6 @@ double target_pga(const std::string& text);
 void add_spectra_commands(CLI::App& app);   // spectrum, fas, record info, motion synth (cmd_spectra.cpp)
 void add_analytic_commands(CLI::App& app);  // periods, analytic [masses|design]   (cmd_analytic.cpp)
 void add_solver_commands(CLI::App& app);    // simulate                            (cmd_solver.cpp)
-void add_pipeline_commands(CLI::App& app);  // study                               (cmd_pipeline.cpp)
+void add_study_commands(CLI::App& app);     // study                               (cmd_study.cpp)
 void add_verify_commands(CLI::App& app);    // verify                              (cmd_verify.cpp)
 }  // namespace slosh::app

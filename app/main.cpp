@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   slosh::app::add_spectra_commands(app);
   slosh::app::add_analytic_commands(app);
   slosh::app::add_solver_commands(app);
-  slosh::app::add_pipeline_commands(app);
+  slosh::app::add_study_commands(app);
   slosh::app::add_verify_commands(app);
   int rc = 0;
   try {

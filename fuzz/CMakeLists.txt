@@ -42,11 +42,11 @@ slosh_fuzz_target(record_text fuzz_record.cpp LIBS slosh::spectra DEFINE SLOSH_F
 slosh_fuzz_target(tank fuzz_tank.cpp)
 slosh_fuzz_target(periods fuzz_periods.cpp LIBS slosh::spectra)
 # The excitation and study parsers, from their sources: solver/src/config.cpp (Excitation::parse,
-# SimulationConfig::validate) and the study-file sources of slosh::pipeline.
+# SimulationConfig::validate) and the study-file sources of slosh::pipeline_study.
 slosh_fuzz_target(excitation fuzz_excitation.cpp SOURCES ${PROJECT_SOURCE_DIR}/solver/src/config.cpp
                   LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
 set(study_sources study.cpp settings.cpp study_model.cpp presets.cpp)
-list(TRANSFORM study_sources PREPEND ${PROJECT_SOURCE_DIR}/pipeline/src/)
+list(TRANSFORM study_sources PREPEND ${PROJECT_SOURCE_DIR}/pipeline/study/src/)
 slosh_fuzz_target(study fuzz_study.cpp SOURCES ${study_sources}
                   LIBS slosh::spectra tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
@@ -55,7 +55,8 @@ foreach(exe ${exes})
   if(exe MATCHES "excitation$")
     target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/solver/include)
   elseif(exe MATCHES "study$")
-    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/include ${PROJECT_SOURCE_DIR}/pipeline/src)
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/study/include
+                                               ${PROJECT_SOURCE_DIR}/pipeline/study/src)
   endif()
 endforeach()
 add_custom_target(fuzz_all DEPENDS ${exes})

@@ -21,6 +21,11 @@ function(slosh_add_test name)
                          ${T_PROPERTIES} ADD_LABELS 0)
 endfunction()
 
+# The dependency rule between the folders (ARCHITECTURE.md), checked on every #include line.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                               ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering PROPERTIES LABELS unit)
+
 add_subdirectory(common)
 foreach(component spectra analytic solver pipeline verify reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)

@@ -1,11 +1,11 @@
 # Pipeline tests. Unit: the task runner on dummy graphs, the study-file parser. Validation: the smoke study.
 slosh_add_test(test_pipeline_dag SOURCES test_dag.cpp test_dag_degraded.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_dag_shared SOURCES test_dag_shared.cpp LIBS slosh::pipeline_dag LABEL unit)
-slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline LABEL unit)
+slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline_study LABEL unit)
 # Internals of the distributed runs: the MpiExecutor's scheduler, the ETA over ranks, --shard parsing.
-slosh_add_test(test_pipeline_distribute SOURCES test_distribute.cpp LIBS slosh::pipeline LABEL unit)
-target_include_directories(test_pipeline_distribute PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src
-                                                            ${PROJECT_SOURCE_DIR}/pipeline/src/dag)
+slosh_add_test(test_pipeline_distribute SOURCES test_distribute.cpp LIBS slosh::pipeline_study LABEL unit)
+target_include_directories(test_pipeline_distribute PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/study/src
+                                                            ${PROJECT_SOURCE_DIR}/pipeline/dag/src)
 # End-to-end `slosh study --preset smoke` (budget: a few minutes on 2 cores).
 slosh_add_test(test_pipeline_study_run SOURCES test_study_run.cpp LIBS nlohmann_json::nlohmann_json LABEL validation)
 target_compile_definitions(test_pipeline_study_run PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>")

@@ -5,8 +5,9 @@
 slosh_add_test(solver_unit SOURCES test_kernel.cpp test_neighbours.cpp test_geometry.cpp test_determinism.cpp
                test_options.cpp test_placement.cpp test_wall_forces.cpp
                test_bad_config.cpp
-               LIBS slosh::solver LABEL unit)
+               LIBS slosh::solver slosh::pipeline_analysis LABEL unit)
 target_include_directories(solver_unit PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp test_precision.cpp test_harmonic.cpp
-               test_free_decay.cpp test_force_window.cpp LIBS slosh::solver LABEL validation)
+               test_free_decay.cpp test_force_window.cpp LIBS slosh::solver slosh::pipeline_analysis
+               LABEL validation)
 target_include_directories(solver_validation PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)

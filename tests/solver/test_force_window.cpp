@@ -31,21 +31,21 @@ TEST_CASE("force window: on a 95 % run, probes.csv's peak and impulse are those 
   const auto s = run_simulation(c, [&](const Progress& p) {
     steps.push_back({p.t, p.step_dt, p.roof_force_N, p.base_shear_N});
   });
-  const auto rows = slosh::test::read_csv_rows(s.probes_csv);
-  REQUIRE(rows.size() == 13);
+  const auto p = slosh::pipeline::analysis::read_probes(s.probes_csv);
+  REQUIRE(p.t.size() == 13);
   std::size_t k = 0;
-  for (std::size_t i = 1; i < rows.size(); ++i) {
-    double imp = 0, peak = rows[i][5], shear_imp = 0, shear_peak = std::abs(rows[i][6]);
-    for (; k < steps.size() && steps[k].t <= rows[i][0] + 1e-9; ++k) {
+  for (std::size_t i = 1; i < p.t.size(); ++i) {
+    double imp = 0, peak = p.roof[i], shear_imp = 0, shear_peak = std::abs(p.shear[i]);
+    for (; k < steps.size() && steps[k].t <= p.t[i] + 1e-9; ++k) {
       imp += steps[k].roof * steps[k].dt, peak = std::max(peak, steps[k].roof);
       shear_imp += steps[k].shear * steps[k].dt, shear_peak = std::max(shear_peak, std::abs(steps[k].shear));
     }
     CAPTURE(i);
-    CHECK(rows[i][15] == doctest::Approx(imp).epsilon(1e-8));   // roof_impulse_Ns (9 digits in the CSV)
-    CHECK(rows[i][14] == doctest::Approx(peak).epsilon(1e-8));  // roof_force_peak_N
-    CHECK(rows[i][17] == doctest::Approx(shear_imp).epsilon(1e-8));
-    CHECK(rows[i][16] == doctest::Approx(shear_peak).epsilon(1e-8));
-    CHECK(rows[i][14] >= rows[i][5]);  // the peak includes the sample at t
+    CHECK(p.roof_impulse[i] == doctest::Approx(imp).epsilon(1e-8));  // 9 digits in the CSV
+    CHECK(p.roof_peak[i] == doctest::Approx(peak).epsilon(1e-8));
+    CHECK(p.shear_impulse[i] == doctest::Approx(shear_imp).epsilon(1e-8));
+    CHECK(p.shear_peak[i] == doctest::Approx(shear_peak).epsilon(1e-8));
+    CHECK(p.roof_peak[i] >= p.roof[i]);  // the peak includes the sample at t
   }
   CHECK(k == steps.size());
   CHECK(s.roof_force_max_N > 0.0);

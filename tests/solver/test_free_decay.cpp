@@ -25,7 +25,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "decay_common.hpp"
 #include "probe_io.hpp"
 #include "slosh/solver/simulation.hpp"
 
@@ -42,19 +41,19 @@ void check_decay(SimulationConfig c, double tol, const char* name) {
   c.pressure_series_dt = 0;
   c.out_dir = slosh::test::scratch_dir(name);
   const auto s = run_simulation(c);
-  const auto rows = slosh::test::read_csv_rows(s.probes_csv);
-  std::vector<double> t, a;
-  for (const auto& r : rows) t.push_back(r[0]), a.push_back(0.5 * (r[2] - r[3]));
-  const auto o = slosh::test::measure_oscillation(t, a);
   const double L = std::round(c.tank.length / c.dx) * c.dx, D = std::round(c.fill / c.dx) * c.dx;
   const double k = 3.14159265358979323846 / L;
   const double t_lin = 2 * 3.14159265358979323846 / std::sqrt(c.gravity * k * std::tanh(k * D));
+  // The fit `slosh verify` and the study use (from T1/2 on, on the antisymmetric wall elevation).
+  const auto o = slosh::pipeline::analysis::fit_released_tilt(
+      slosh::pipeline::analysis::read_probes(s.probes_csv), t_lin);
+  const auto crossings = static_cast<int>(o.crossings.size());
   std::printf(
       "free decay %s: %zu liquid particles, L/dx = %.0f, %llu steps; period %.4f s vs linear %.4f s "
       "(%+.2f %%, tolerance %.0f %%), %d zero crossings, damping ratio %.4f\n",
       name, s.particles.fluid, L / c.dx, static_cast<unsigned long long>(s.steps), o.period, t_lin,
-      100 * (o.period / t_lin - 1), 100 * tol, o.crossings, o.damping);
-  REQUIRE(o.crossings >= 3);
+      100 * (o.period / t_lin - 1), 100 * tol, crossings, o.damping);
+  REQUIRE(crossings >= 3);
   CHECK(std::abs(o.period / t_lin - 1) < tol);
   std::filesystem::remove_all(c.out_dir);
 }

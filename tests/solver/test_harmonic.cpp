@@ -92,20 +92,19 @@ TEST_CASE("harmonic: 2D wall elevation vs the linear modal solution, 10 s, off r
   c.pressure_series_dt = 0;
   c.out_dir = slosh::test::scratch_dir("harmonic");
   const auto s = run_simulation(c);
-  const auto rows = slosh::test::read_csv_rows(s.probes_csv);
+  const auto p = slosh::pipeline::analysis::read_probes(s.probes_csv);
   const double x_probe = 0.5 * L - c.probe_inset;  // the solver's probe line
   const auto lin = modal_eta(ag, x_probe, L, D, c.gravity);
-  double sxy = 0, sxx = 0, syy = 0, sx = 0, sy = 0, pk_sph = 0, pk_lin = 0;
-  double n = 0;
-  for (const auto& r : rows) {
-    const double x = 0.5 * (r[2] - r[3]);  // antisymmetric part: cancels the still-level probe bias
-    const auto i = static_cast<std::size_t>(std::lround(r[0] / ag.dt));
-    const double y = lin.at(i);
-    sx += x, sy += y, sxy += x * y, sxx += x * x, syy += y * y, n += 1;
-    pk_sph = std::max(pk_sph, std::abs(x));
-    pk_lin = std::max(pk_lin, std::abs(y));
+  // The antisymmetric part of the wall elevation cancels the still-level probe bias.
+  const auto x = slosh::pipeline::analysis::antisymmetric(p);
+  std::vector<double> y;
+  double pk_sph = 0, pk_lin = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    y.push_back(lin.at(static_cast<std::size_t>(std::lround(p.t[k] / ag.dt))));
+    pk_sph = std::max(pk_sph, std::abs(x[k]));
+    pk_lin = std::max(pk_lin, std::abs(y.back()));
   }
-  const double corr = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+  const double corr = slosh::pipeline::analysis::pearson(x, y);
   std::printf(
       "harmonic 2D: %zu liquid particles, L/dx = %.0f, %llu steps; f = %.4f Hz (f1 = %.4f Hz), a0 = 0.03 g "
       "ramped over %.2f s; correlation %.4f (>= 0.95); peak %.5f m vs linear %.5f m (%+.1f %%, within 10 "

@@ -23,19 +23,20 @@ void check_at_rest(SimulationConfig c, double plan_area, const char* name) {
   c.checkpoint_minutes = 0;
   c.out_dir = slosh::test::scratch_dir(name);
   const auto s = run_simulation(c);
-  const auto health = slosh::test::read_csv_rows(s.health_csv);
-  const auto probes = slosh::test::read_csv_rows(s.probes_csv);
-  REQUIRE(health.size() > 10);
-  const auto& last = health.back();
+  const auto health = slosh::pipeline::analysis::read_health(s.health_csv);
+  const auto probes = slosh::pipeline::analysis::read_probes(s.probes_csv);
+  REQUIRE(health.t.size() > 10);
   const double depth = c.fill;  // placed exactly (solver.md section 2)
   const double dz = c.fill / std::round(c.fill / c.dx);
   const double p_expected = c.rho0 * c.gravity * depth;
-  const double p_bottom = -last[6] / plan_area;  // the liquid pushes the bottom down (Fz < 0)
+  const double p_bottom =
+      -health.bottom_force.back() / plan_area;  // the liquid pushes the bottom down (Fz < 0)
   double max_disp = 0, outside = 0;
-  for (const auto& r : health) max_disp = std::max(max_disp, r[5]), outside = std::max(outside, r[1]);
-  const double mass0 = probes.front()[8];
+  for (std::size_t i = 0; i < health.t.size(); ++i)
+    max_disp = std::max(max_disp, health.max_disp[i]), outside = std::max(outside, health.outside[i]);
+  const double mass0 = probes.mass.front();
   double mass_dev = 0;
-  for (const auto& r : probes) mass_dev = std::max(mass_dev, std::abs(r[8] - mass0));
+  for (double m : probes.mass) mass_dev = std::max(mass_dev, std::abs(m - mass0));
   std::printf(
       "hydrostatic %s: %zu liquid particles, %llu steps; bottom pressure %.1f Pa vs rho0 g D = %.1f Pa "
       "(%+.2f %%); max displacement %.4f dx; outside %g; mass deviation %g kg\n",

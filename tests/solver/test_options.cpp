@@ -31,10 +31,10 @@ SimulationConfig released(const std::string& name, double wall_factor) {
 
 /// Kinetic energy per kg over the run's second half (the probes' ke_J_per_kg column).
 double late_ke(const RunSummary& s) {
-  const auto rows = slosh::test::read_csv_rows(s.probes_csv);
+  const auto ke = slosh::pipeline::analysis::read_probes(s.probes_csv).ke;
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = rows.size() / 2; i < rows.size(); ++i) sum += rows[i].at(4), ++n;
+  for (std::size_t i = ke.size() / 2; i < ke.size(); ++i) sum += ke[i], ++n;
   return sum / static_cast<double>(n);
 }
 

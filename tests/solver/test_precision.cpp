@@ -29,23 +29,28 @@ TEST_CASE("precision: single-precision pair arithmetic equals double on the prob
     c.precision = precision;
     c.out_dir = slosh::test::scratch_dir("precision-" + precision);
     const auto s = run_simulation(c);
-    auto rows = slosh::test::read_csv_rows(s.probes_csv);
+    auto probes = slosh::pipeline::analysis::read_probes(s.probes_csv);
     std::filesystem::remove_all(c.out_dir);
-    return rows;
+    return probes;
   };
   const auto single = run("single"), dbl = run("double");
-  REQUIRE(single.size() == dbl.size());
-  REQUIRE(single.size() > 90);
-  // Columns: t, ag, eta_pos, eta_neg, ke, roof_force, base_shear, base_moment, mass, dt.
-  for (std::size_t k : {2u, 3u, 6u, 7u}) {
+  REQUIRE(single.t.size() == dbl.t.size());
+  REQUIRE(single.t.size() > 90);
+  using Column = std::vector<double> slosh::pipeline::analysis::Probes::*;
+  const std::pair<const char*, Column> columns[] = {
+      {"eta_pos_m", &slosh::pipeline::analysis::Probes::eta_pos},
+      {"eta_neg_m", &slosh::pipeline::analysis::Probes::eta_neg},
+      {"base_shear_N", &slosh::pipeline::analysis::Probes::shear},
+      {"base_moment_Nm", &slosh::pipeline::analysis::Probes::moment}};
+  for (const auto& [name, col] : columns) {
+    const auto &a = single.*col, &b = dbl.*col;
     double peak = 0, diff = 0;
-    for (std::size_t i = 0; i < dbl.size(); ++i) {
-      peak = std::max(peak, std::abs(dbl[i][k]));
-      diff = std::max(diff, std::abs(single[i][k] - dbl[i][k]));
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      peak = std::max(peak, std::abs(b[i]));
+      diff = std::max(diff, std::abs(a[i] - b[i]));
     }
-    std::printf(
-        "precision: column %zu peak %.5g, max |single - double| %.3g (%.2g of the peak, tolerance 1e-4)\n", k,
-        peak, diff, diff / peak);
+    std::printf("precision: %s peak %.5g, max |single - double| %.3g (%.2g of the peak, tolerance 1e-4)\n",
+                name, peak, diff, diff / peak);
     CHECK(peak > 0);
     CHECK(diff <= 1e-4 * peak);
   }

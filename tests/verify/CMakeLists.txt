@@ -1,7 +1,7 @@
-# Tests of the verification harness (issue 7).
+# Tests of the verification harness (pipeline/verify).
 # unit: the harness itself (rows, judgement, json schema, failure detection, --only), seconds.
-slosh_add_test(verify_unit SOURCES test_harness.cpp LIBS slosh::pipeline LABEL unit)
-target_include_directories(verify_unit PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src/verify)
+slosh_add_test(verify_unit SOURCES test_harness.cpp LIBS slosh::pipeline_verify LABEL unit)
+target_include_directories(verify_unit PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/verify/src)
 
 # verification: `slosh verify --level quick` must exit 0 (every case passed; skipped cases, when the shared
 # data is absent, make ctest report SKIPPED through exit code 77). Budget: <= 10 min on 2 cores (aim 6).

@@ -1,4 +1,4 @@
-// Unit tests of the verification harness (pipeline/src/verify): judgement of rows, formatting, the
+// Unit tests of the verification harness (pipeline/verify): judgement of rows, formatting, the
 // verify.json schema, that a wrong expected value fails the run, --only filtering, and the signal analysis.
 #include <doctest/doctest.h>
 

@@ -1,0 +1,60 @@
+# The dependency rule of ARCHITECTURE.md ("Targets and folders"), checked on the #include lines:
+#   cmake -DSOURCE_DIR=<repo root> -P cmake/check_layering.cmake
+# Each folder below may include its own headers and the public headers (FOLDER/include/slosh/...) of the
+# folders listed for it, nothing else; a quoted include without "slosh/" must name a file beside the
+# including one (no "../" into another folder's sources). Fails (exit 1) listing every offending line.
+# ctest runs it as `layering` (label unit).
+cmake_minimum_required(VERSION 3.22)
+set(allowed_common "")
+set(allowed_spectra common)
+set(allowed_analytic common spectra)
+set(allowed_solver common)
+set(allowed_pipeline/analysis common)
+set(allowed_pipeline/dag common pipeline/analysis)
+set(allowed_pipeline/study common spectra analytic solver pipeline/dag pipeline/analysis)
+set(allowed_pipeline/verify common spectra analytic solver pipeline/dag pipeline/analysis)
+set(folders common spectra analytic solver pipeline/analysis pipeline/dag pipeline/study pipeline/verify)
+
+if(NOT SOURCE_DIR)
+  message(FATAL_ERROR "check_layering: give -DSOURCE_DIR=<repository root>")
+endif()
+
+# The folder whose include/ holds `header` ("slosh/pipeline/dag.hpp" -> pipeline/dag), or "" if none.
+function(owner_of header out)
+  set(found "")
+  foreach(f ${folders})
+    if(EXISTS "${SOURCE_DIR}/${f}/include/${header}")
+      set(found ${f})
+    endif()
+  endforeach()
+  set(${out} "${found}" PARENT_SCOPE)
+endfunction()
+
+set(errors "")
+foreach(folder ${folders})
+  file(GLOB_RECURSE sources "${SOURCE_DIR}/${folder}/*.cpp" "${SOURCE_DIR}/${folder}/*.hpp")
+  foreach(src ${sources})
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${src}")
+    get_filename_component(here "${src}" DIRECTORY)
+    file(STRINGS "${src}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+    foreach(line ${lines})
+      string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"].*$" "\\1" inc "${line}")
+      if(inc MATCHES "^slosh/")
+        owner_of("${inc}" owner)
+        if(owner STREQUAL "")
+          list(APPEND errors "${rel}: ${inc}: no folder's include/ holds it")
+        elseif(NOT owner STREQUAL folder AND NOT owner IN_LIST allowed_${folder})
+          list(APPEND errors "${rel}: ${inc}: ${folder} may not depend on ${owner}")
+        endif()
+      elseif(line MATCHES "\"" AND (inc MATCHES "\\.\\." OR NOT EXISTS "${here}/${inc}"))
+        list(APPEND errors "${rel}: \"${inc}\": not beside the including file (another folder's sources?)")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(errors)
+  list(JOIN errors "\n  " text)
+  message(FATAL_ERROR "dependency rule broken (ARCHITECTURE.md, \"Targets and folders\"):\n  ${text}")
+endif()
+message(STATUS "layering: every #include follows the dependency rule")
