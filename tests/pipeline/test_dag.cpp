@@ -6,6 +6,8 @@
 #include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -72,6 +74,16 @@ TEST_CASE("fnv1a64 and canonical JSON are stable") {
   CHECK(fnv1a64_hex("") == "cbf29ce484222325");
   CHECK(fnv1a64_hex("a") == "af63dc4c8601ec8c");
   CHECK(fnv1a64_hex("foobar") == "85944171f73967e8");
+  // A file's hash, read in blocks, is that of its bytes: across a 64 KiB block boundary too.
+  const auto dir = std::filesystem::temp_directory_path() / ("slosh-fnv-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  slosh::write_text_atomic(dir / "a", "foobar");
+  CHECK(file_fnv1a64_hex(dir / "a") == std::optional<std::string>("85944171f73967e8"));
+  const std::string big(70000, 'x');
+  slosh::write_text_atomic(dir / "big", big);
+  CHECK(file_fnv1a64_hex(dir / "big") == std::optional<std::string>(fnv1a64_hex(big)));
+  CHECK(file_fnv1a64_hex(dir / "missing") == std::nullopt);
+  std::filesystem::remove_all(dir);
   // Key order does not change the canonical text (and thus the hash).
   json a = {{"b", 1}, {"a", {{"y", 2.5}, {"x", "s"}}}};
   json b = json::parse(R"({"a":{"x":"s","y":2.5},"b":1})");

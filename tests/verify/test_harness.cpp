@@ -238,6 +238,20 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
     CHECK_MESSAGE(has(f, id), id);
 }
 
+TEST_CASE("check names: parse_check inverts to_string and refuses an unknown word") {
+  for (v::Check c : {v::Check::Rel, v::Check::Abs, v::Check::AtLeast, v::Check::AtMost, v::Check::Info})
+    CHECK(v::parse_check(v::to_string(c)) == c);
+  CHECK_THROWS_AS(v::parse_check("relative"), slosh::InputError);
+  // A case's stamped rows are read back through the same parser: an unknown check is an error, not "rel".
+  const nlohmann::json row = {
+      {"quantity", "q"}, {"measured", 1.0}, {"expected", nullptr}, {"check", "bogus"}};
+  CHECK_THROWS_AS(v::row_from_fields(row), slosh::InputError);
+  const auto back = v::row_from_fields(v::row_fields(v::abs_row("q", 1.5, 1.0, 0.5, "m", "src")));
+  CHECK(back.check == v::Check::Abs);
+  CHECK(back.measured == 1.5);
+  CHECK(back.tolerance == 0.5);
+}
+
 TEST_CASE("free-decay analysis of a fast decay needs the lower hysteresis") {
   // zeta 0.25 (the 3D coarse decay's order): half-cycle peaks 1, 0.44, 0.20, 0.088 of the first. The default
   // hysteresis (10 % of the maximum) confirms three half cycles: two crossings, no period. At 5 % the fourth
