@@ -1,4 +1,7 @@
 // Signal analysis shared by the study, the verification cases and the tests (analysis.hpp).
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_statistics_double.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -72,29 +75,18 @@ std::vector<double> slice(const std::vector<double>& t, const std::vector<double
 double pearson(const std::vector<double>& a, const std::vector<double>& b) {
   const std::size_t n = std::min(a.size(), b.size());
   if (n < 2) return kNaN;
-  double ma = 0, mb = 0;
-  for (std::size_t i = 0; i < n; ++i) ma += a[i], mb += b[i];
-  ma /= static_cast<double>(n), mb /= static_cast<double>(n);
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sab += (a[i] - ma) * (b[i] - mb);
-    saa += (a[i] - ma) * (a[i] - ma);
-    sbb += (b[i] - mb) * (b[i] - mb);
-  }
-  if (saa <= 0 || sbb <= 0) return kNaN;
-  return sab / std::sqrt(saa * sbb);
+  // A constant series has zero variance: GSL then returns 0/0, i.e. NaN, as documented here.
+  return gsl_stats_correlation(a.data(), 1, b.data(), 1, n);
 }
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = std::min(x.size(), y.size());
   LineFit f;
   if (n < 2) return f;
-  const double mx = std::accumulate(x.begin(), x.begin() + n, 0.0) / static_cast<double>(n);
-  const double my = std::accumulate(y.begin(), y.begin() + n, 0.0) / static_cast<double>(n);
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < n; ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  f.slope = sxx > 0 ? sxy / sxx : kNaN;
-  f.intercept = my - f.slope * mx;
+  double c0 = 0, c1 = 0, cov00 = 0, cov01 = 0, cov11 = 0, sumsq = 0;
+  gsl_fit_linear(x.data(), 1, y.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  f.slope = c1;
+  f.intercept = c0;
   return f;
 }
 

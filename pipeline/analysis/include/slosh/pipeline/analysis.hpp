@@ -44,11 +44,11 @@ std::vector<double> slice(const std::vector<double>& t, const std::vector<double
 
 double max_abs(const std::vector<double>& v);
 
-/// Pearson correlation coefficient of the first min(|a|, |b|) samples; NaN when undefined (fewer than 2
-/// samples or a constant series).
+/// Pearson correlation coefficient of the first min(|a|, |b|) samples (gsl_stats_correlation); NaN when
+/// undefined (fewer than 2 samples or a constant series).
 double pearson(const std::vector<double>& a, const std::vector<double>& b);
 
-/// Least-squares line y = intercept + slope x; NaN when x is constant or n < 2.
+/// Least-squares line y = intercept + slope x (gsl_fit_linear); NaN when x is constant or n < 2.
 struct LineFit {
   double slope = kNaN, intercept = kNaN;
 };
