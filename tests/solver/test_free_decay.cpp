@@ -10,8 +10,10 @@
 // - Probe lines 2h inside the walls (SimulationConfig::probe_inset): the liquid column next to a dynamic
 //   boundary is nearly pinned, and on the default line at h the elevation carries a slowly drifting offset of
 //   the pinned column that makes successive half periods alternate by up to +-15 % (0.46 / 0.54 s here);
-//   measured: period -2.0 % at h, -0.25 % at 2h (this test); base-shear period -1.5 % (fit) / -2.0 % (zero
-//   crossings).
+//   measured: period -2.0 % at h, -0.25 % at 2h; base-shear period -1.5 % (fit) / -2.0 % (zero crossings).
+//   Those used the mean spacing of every zero crossing from t = 0. This test now measures with the fit the
+//   study and `slosh verify` use (fit_released_tilt: least squares through the crossings from T1/2 on, with
+//   hysteresis), which reads -1.92 % on the same run (5 crossings; the estimator above: -0.25 %, 6).
 // - D/L = 0.33 for the budget (1200 particles). NOT shown by this test: the paper's D/L = 0.67 (D = 0.4 m,
 //   A = 3 dx, L/dx = 60, 3 s, 270 s) comes out 4-5 % short with every option tried: alpha = 0.1 -4.8 % (zero
 //   crossings at h) / -4.4 % (base shear); alpha = 0.01 + delta-SPH 0.1 -4.1 % / -4.2 %; at L/dx = 30 also
