@@ -1,7 +1,7 @@
 // Stage report: OUT/report.html, one self-contained page (PNG as base64 data URIs) with the tables, the
 // figures, the motions (synthetic stand-ins labelled with M, R, stress drop, kappa0, seed), the preset and
-// what it cannot resolve, how each number was made, the inputs, and the verification table (issue 7) when a
-// verify.json exists.
+// what it cannot resolve, how each number was made, the inputs, and the verification table (`slosh verify`)
+// when a verify.json exists.
 #include <cmath>
 #include <sstream>
 
