@@ -119,7 +119,7 @@ solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const st
   return summary;
 }
 
-json run_analytic(Context& c, const Study& st, const CaseId& k) {
+json run_analytic(Context& c, const Study& st, const StudyCase& k) {
   const auto& tk = st.tank(k.tank).tank;
   const auto& mo = c.upstream("motion/" + k.motion);
   const Window w = case_window(mo, st.solver);
@@ -167,7 +167,7 @@ json run_analytic(Context& c, const Study& st, const CaseId& k) {
           {"period_s", full.modes.at(0).period}};
 }
 
-json run_sph(Context& c, const Study& st, const CaseId& k) {
+json run_sph(Context& c, const Study& st, const StudyCase& k) {
   const auto& mo = c.upstream("motion/" + k.motion);
   const Window w = case_window(mo, st.solver);
   auto cfg = base_config(st.tank(k.tank).tank, k.fill, st.solver);
@@ -220,7 +220,7 @@ double max_window_sum(const std::vector<double>& impulse, std::size_t k) {
   return best;
 }
 
-json run_compare(Context& c, const Study& st, const CaseId& k) {
+json run_compare(Context& c, const Study& st, const StudyCase& k) {
   const auto an = read_csv(c.out_dir() / c.upstream("analytic/" + k.id())["files"][0].get<std::string>());
   const auto sp = read_csv(c.out_dir() / ("cases/" + k.id() + "/probes.csv"));
   const json& sph = c.upstream("sph/" + k.id());

@@ -78,7 +78,7 @@ json fig_wall(Context& c, const Study& st, const TankSpec& t, double fill, const
       st.solver.probe_inset_h * h, st.solver.probe_inset_h, t.label, fill);
   f.height_per_panel = 300;
   for (const auto& m : st.motions) {
-    const CaseId k{t.name, m.name, fill, fill_percent(t.tank, fill)};
+    const StudyCase k{t.name, m.name, fill, fill_percent(t.tank, fill)};
     auto& p = f.panels.emplace_back();
     p.title = m.label;
     p.xlabel = "t (s, from the window start)";
@@ -108,7 +108,7 @@ json fig_series(Context& c, const Study& st, const TankSpec& t, const std::vecto
     p.xlabel = "t (s, from the window start)";
     p.ylabel = ylabel;
     for (const auto& m : st.motions) {
-      const CaseId k{t.name, m.name, fill, fill_percent(t.tank, fill)};
+      const StudyCase k{t.name, m.name, fill, fill_percent(t.tank, fill)};
       std::string why;
       if (auto s = data_of(c, "sph/" + k.id(), "cases/" + k.id() + "/probes.csv", why))
         p.series.push_back({m.label, s->col("t_s"), scaled(s->col(column), scale)});
@@ -123,7 +123,7 @@ json fig_pressure(Context& c, const Study& st, const TankSpec& t, const std::str
   f.title = fmt::format("Wall pressure over height (+x wall, y = 0), {} tank, {}", t.label, m.label);
   f.height_per_panel = 420;
   for (double fill : st.case_fills) {
-    const CaseId k{t.name, m.name, fill, fill_percent(t.tank, fill)};
+    const StudyCase k{t.name, m.name, fill, fill_percent(t.tank, fill)};
     auto& p = f.panels.emplace_back();
     p.title = fmt::format("fill {} m", fill);
     p.xlabel = "p (kPa)";
@@ -211,7 +211,7 @@ void add_plot_tasks(TaskGraph& g, const StageEnv& env) {
            }});
     std::vector<std::string> pdeps;
     for (double f : st.case_fills)
-      pdeps.push_back("sph/" + CaseId{t.name, st.motions.front().name, f, fill_percent(t.tank, f)}.id());
+      pdeps.push_back("sph/" + StudyCase{t.name, st.motions.front().name, f, fill_percent(t.tank, f)}.id());
     g.add(
         {.id = "plot/" + n(15, "wall_pressure"),
          .kind = "plot",

@@ -103,7 +103,7 @@ json table1(Context& c, const Study& st) {
   for (const auto& m : st.motions) {
     md << "| " << md_cell(motion_cell(c, m)) << " |";
     for (const auto& t : st.tanks) {
-      CaseId k{t.name, m.name, 0.0, pct};
+      StudyCase k{t.name, m.name, 0.0, pct};
       const Cell r = value_of(c, "compare/" + k.id(), "corr_pos");
       const double paper = paper_table1(t.label, m.name);
       md << " " << show(r, 4) << " | " << num(paper, 4) << " |";
@@ -202,7 +202,7 @@ json table3(Context& c, const Study& st) {
       md << fmt::format("| {} m ({} %) | {} |", f, fill_percent(st.tanks.front().tank, f),
                         md_cell(motion_cell(c, m)));
       for (const auto& t : st.tanks) {
-        const CaseId k{t.name, m.name, f, fill_percent(t.tank, f)};
+        const StudyCase k{t.name, m.name, f, fill_percent(t.tank, f)};
         const std::string id = "compare/" + k.id();
         const Cell amp = value_of(c, id, "sph_eta_wall_max_m"),
                    an = value_of(c, id, "analytic_eta_wall_max_m");

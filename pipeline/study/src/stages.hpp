@@ -25,13 +25,14 @@ struct StageEnv {
   int threads = 2;                    ///< the run's thread budget (for the report)
 };
 
-struct CaseId {
+/// One tank x fill x motion case of a study (the CASE of the task ids).
+struct StudyCase {
   std::string tank, motion;  ///< names
   double fill = 0.0;         ///< m
   std::string pct;           ///< "67"
   std::string id() const { return tank + "-" + pct + "-" + motion; }
 };
-std::vector<CaseId> study_cases(const Study& s);
+std::vector<StudyCase> study_cases(const Study& s);
 
 /// The stages (each adds its tasks; ids as in the header comment).
 void add_motion_tasks(TaskGraph& g, const StageEnv& env);

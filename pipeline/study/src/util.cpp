@@ -12,8 +12,8 @@
 
 namespace slosh::pipeline::detail {
 
-std::vector<CaseId> study_cases(const Study& s) {
-  std::vector<CaseId> out;
+std::vector<StudyCase> study_cases(const Study& s) {
+  std::vector<StudyCase> out;
   for (const auto& t : s.tanks)
     for (double f : s.case_fills)
       for (const auto& m : s.motions) out.push_back({t.name, m.name, f, fill_percent(t.tank, f)});
