@@ -3,7 +3,8 @@
 slosh_add_test(test_pipeline_dag SOURCES test_dag.cpp test_dag_degraded.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_dag_shared SOURCES test_dag_shared.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_analysis SOURCES test_analysis.cpp LIBS slosh::pipeline_analysis LABEL unit)
-slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline_study LABEL unit)
+slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline_study
+               LABEL unit)
 # Internals of the distributed runs: the MpiExecutor's scheduler, the ETA over ranks, --shard parsing.
 slosh_add_test(test_pipeline_distribute SOURCES test_distribute.cpp LIBS slosh::pipeline_study LABEL unit)
 target_include_directories(test_pipeline_distribute PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/study/src

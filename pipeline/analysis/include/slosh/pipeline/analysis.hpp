@@ -2,6 +2,7 @@
 // slosh::pipeline_analysis: the small numerical jobs the study, the verification catalogue and the tests
 // share (one copy each): CSV columns by name, interpolation, correlation, line, power-law and free-decay
 // fits, glob matching. Depends on common and GSL only, so any pipeline part and any test may use it.
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <limits>
