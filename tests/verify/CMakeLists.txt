@@ -1,7 +1,7 @@
-# Tests of the verification harness (slosh verify).
+# Tests of the verification harness (pipeline/verify).
 # unit: the harness itself (rows, judgement, json schema, failure detection, --only), seconds.
-slosh_add_test(verify_unit SOURCES test_harness.cpp LIBS slosh::pipeline LABEL unit)
-target_include_directories(verify_unit PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src/verify)
+slosh_add_test(verify_unit SOURCES test_harness.cpp LIBS slosh::pipeline_verify LABEL unit)
+target_include_directories(verify_unit PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/verify/src)
 
 # verification: `slosh verify --level quick`, split by the data a case reads. verify_quick: the cases that
 # need nothing under ../shared must pass (exit 0) in any clone. verify_quick_data: those that read the
