@@ -57,8 +57,8 @@ void run_periods(const PeriodsArgs& a) {
   const Tank tank = Tank::parse(a.tank);
   std::string text;
   nlohmann::json j{{"tank", tank.spec()}, {"fills", nlohmann::json::array()}};
-  text +=
-      fmt::format("# tank: {}; g = {} m/s2; linear potential flow (analytic.md §2)\n", tank.spec(), kGravity);
+  text += fmt::format("# tank: {}; g = {} m/s2; linear potential flow (docs/analytic.md §2)\n", tank.spec(),
+                      kGravity);
   text += tank.is_box()
               ? "# box: mode n has k = n pi / L; odd n are excited by motion along x, even n are listed "
                 "but not excited\n"
@@ -124,7 +124,7 @@ void write_points(const HistoryArgs& a, const Tank& tank, const TimeSeries& ag, 
 
 std::string history_csv(const an::ModalResponse& r, const HistoryArgs& a, const Tank& tank, const Motion& m) {
   std::string s;
-  s += fmt::format("# slosh analytic (Veletsos1984 modal time history, analytic.md §2)\n# tank: {}\n",
+  s += fmt::format("# slosh analytic (Veletsos1984 modal time history, docs/analytic.md §2)\n# tank: {}\n",
                    tank.spec());
   s += fmt::format("# fill_m: {}\n# motion: {} ({}), {}\n# damping: {}\n# modes: {}\n", a.fill,
                    a.motion.motion, spectra::to_string(m.record.format), m.scale, a.damping, a.modes);

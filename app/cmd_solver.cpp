@@ -77,7 +77,7 @@ solver::Excitation make_motion(const SimulateArgs& a) {
 }
 
 void print_paper_counts() {
-  // The paper's liquid particle counts at dx = 0.05 m (paper.md) beside this placement's.
+  // The paper's liquid particle counts at dx = 0.05 m (docs/study.md §6) beside this placement's.
   struct Row {
     const char* name;
     const char* tank;
@@ -215,10 +215,12 @@ void add_solver_commands(CLI::App& app) {
       "      --duration 10 --out out/decay2d\n"
       "  slosh simulate --tank cylinder:R=1.744,H=3 --fill 2 --motion harmonic:a0=0.02g,f=0.4 --out out/h\n"
       "  slosh simulate --paper-counts        (particle counts of the paper's four tanks at dx = 0.05 m)\n"
-      "Outputs in DIR: probes.csv (per output interval: wall elevations at 2h and 3h and extrapolated to the\n"
+      "Outputs in DIR: probes.csv (per output interval: wall elevations at 2h and 3h and extrapolated to "
+      "the\n"
       "wall, kinetic energy, roof force and base shear sampled and as the peak and impulse over every step;\n"
       "its header names each column with its unit), health.csv, pressure_t*.csv, pressure_series.csv,\n"
-      "vtk/*.vtp, run.json, checkpoint.bin. A run killed or interrupted continues with the same command plus\n"
+      "vtk/*.vtp, run.json, checkpoint.bin. A run killed or interrupted continues with the same command "
+      "plus\n"
       "--resume.");
   add_config_options(sub, *args);
   sub->add_flag("--force", args->force, "replace a run already in DIR (its run files are removed first)")

@@ -1,5 +1,6 @@
-// Benchmark of the NJ response spectrum (issue 2 item 7): a 16 000-sample record, 200 periods,
-// damping 0.005 and 0.05 = 6.4 million oscillator steps, SD + SV + SA. Prints `key: value` lines.
+// Benchmark of the NJ response spectrum (docs/spectra.md; results in BENCHMARKS.md): a 16 000-sample record,
+// 200 periods, damping 0.005 and 0.05 = 6.4 million oscillator steps, SD + SV + SA. Prints `key: value`
+// lines.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

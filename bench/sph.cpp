@@ -1,7 +1,7 @@
-// bench/sph: SPH solver speed (issues 4 and 5). Prints one `key: value` per line.
-// Default case: the DualSPHysics comparison of issue 5 (box 3.5 x 2.5 x 3 m, 2.0 m water, dx = 0.05 m, the
-// paper's settings). `--tank box:L=3,B=3,H=3` gives the study's rectangular 67 % tank.
-// Usage: sph [--tank SPEC] [--fill D] [--dx S] [--steps N] [--threads N] [--dim 2|3] [--kernel K]
+// bench/sph: SPH solver speed (BENCHMARKS.md). Prints one `key: value` per line.
+// Default case: the DualSPHysics comparison of BENCHMARKS.md (box 3.5 x 2.5 x 3 m, 2.0 m water, dx = 0.05 m,
+// the paper's settings). `--tank box:L=3,B=3,H=3` gives the study's rectangular 67 % tank. Usage: sph [--tank
+// SPEC] [--fill D] [--dx S] [--steps N] [--threads N] [--dim 2|3] [--kernel K]
 #include <cstdio>
 #include <cstdlib>
 #include <string>

@@ -1,5 +1,5 @@
 // Spectrum-based design values: sloshing heights per method, SRSS base shear / moment, freeboard and
-// roof uplift (analytic.md §2.2, §2.3, §3, §7).
+// roof uplift (docs/analytic.md §2.2, §2.3, §3, §7).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -59,10 +59,11 @@ std::vector<SloshingHeight> exact_heights(const Tank& tank, double depth, const 
   const bool box = tank.is_box();
   const double half = tank.half_extent_x();
   const auto modes = sloshing_modes(tank, depth, opt.modes);
-  {  // exact modal SRSS and first mode (analytic.md §2.2 / §2.3)
-    auto h = method("exact_srss", "exact modal SRSS, analytic.md §2.2/§2.3", false);
-    auto h1 = method("exact_mode1",
-                     "exact first mode (0.811 L/2 or 0.837 R) x PSA(T1)/g, analytic.md §2.2/§2.3", false);
+  {  // exact modal SRSS and first mode (docs/analytic.md §2.2 / §2.3)
+    auto h = method("exact_srss", "exact modal SRSS, docs/analytic.md §2.2/§2.3", false);
+    auto h1 =
+        method("exact_mode1",
+               "exact first mode (0.811 L/2 or 0.837 R) x PSA(T1)/g, docs/analytic.md §2.2/§2.3", false);
     double s2 = 0.0;
     for (const auto& m : modes) s2 += std::pow(half * m.wall_coefficient * sp.psa(m.period) / kGravity, 2);
     h.period = h1.period = modes[0].period;
@@ -73,8 +74,9 @@ std::vector<SloshingHeight> exact_heights(const Tank& tank, double depth, const 
     out.push_back(h1);
   }
   {
-    auto h = method("en1998_4",
-                    "EN 1998-4:2006 A.2: d_max = 0.84 R Se(T_c1)/g, as quoted in analytic.md §3.3", true);
+    auto h =
+        method("en1998_4",
+               "EN 1998-4:2006 A.2: d_max = 0.84 R Se(T_c1)/g, as quoted in docs/analytic.md §3.3", true);
     if (box) {
       out.push_back(
           not_applicable(h, "0.84 R Se/g is the circular-tank clause; see exact_mode1 for the box"));
@@ -88,15 +90,15 @@ std::vector<SloshingHeight> exact_heights(const Tank& tank, double depth, const 
   return out;
 }
 
-// Housner (1963), ACI 350.3-06/-20, ASCE 7 and API 650 (all [M], analytic.md §3).
+// Housner (1963), ACI 350.3-06/-20, ASCE 7 and API 650 (all [M], docs/analytic.md §3).
 void code_heights(const Tank& tank, double depth, const SpectralSource& sp, const DesignOptions& opt,
                   std::vector<SloshingHeight>& out) {
   const bool box = tank.is_box();
   const double half = tank.half_extent_x(), L = 2.0 * half, I = opt.importance;
   const auto hous = mechanical_model("housner1963", tank, depth);
   {
-    auto h =
-        method("housner1963", "Housner (1963) d_max with A1 = SD(T1), as quoted in analytic.md §3.1", true);
+    auto h = method("housner1963",
+                    "Housner (1963) d_max with A1 = SD(T1), as quoted in docs/analytic.md §3.1", true);
     const double T = hous.convective[0].period, w2 = std::pow(2.0 * kPi / T, 2);
     h.period = T;
     h.psa = sp.psa(T);
@@ -110,7 +112,7 @@ void code_heights(const Tank& tank, double depth, const SpectralSource& sp, cons
   const double Tc = acim.convective[0].period, Sac = sp.psa(Tc) / kGravity, wc2 = std::pow(2.0 * kPi / Tc, 2);
   {
     auto h = method("aci350_3_06",
-                    "ACI 350.3-06 §7.1 d_max = (L/2 or D/2) C_c I, as quoted in analytic.md §3.2", true);
+                    "ACI 350.3-06 §7.1 d_max = (L/2 or D/2) C_c I, as quoted in docs/analytic.md §3.2", true);
     h.period = Tc;
     h.psa = Sac * kGravity;
     h.height = 0.5 * L * Sac * I;
@@ -118,7 +120,7 @@ void code_heights(const Tank& tank, double depth, const SpectralSource& sp, cons
     out.push_back(h);
   }
   {
-    auto h = method("aci350_3_20", "ACI 350.3-20 Eq. 7.1b/7.1d, as quoted in analytic.md §3.2", true);
+    auto h = method("aci350_3_20", "ACI 350.3-20 Eq. 7.1b/7.1d, as quoted in docs/analytic.md §3.2", true);
     h.period = Tc;
     h.psa = Sac * kGravity;
     const double c = box ? 0.264 : 0.204, k = box ? 3.16 : 3.68;
@@ -130,11 +132,11 @@ void code_heights(const Tank& tank, double depth, const SpectralSource& sp, cons
   const auto apim = mechanical_model("api650", tank, depth);
   for (const char* nm : {"asce7", "api650"}) {
     const bool asce = std::string(nm) == "asce7";
-    auto h =
-        method(nm,
-               asce ? "ASCE 7-16/-22 Eq. 15.7-13 delta_s = 0.42 D I_e S_ac, as quoted in analytic.md §3.4"
-                    : "API 650 (12th ed.) E.7.2 delta_s = 0.42 D A_f, as quoted in analytic.md §3.4",
-               true);
+    auto h = method(
+        nm,
+        asce ? "ASCE 7-16/-22 Eq. 15.7-13 delta_s = 0.42 D I_e S_ac, as quoted in docs/analytic.md §3.4"
+             : "API 650 (12th ed.) E.7.2 delta_s = 0.42 D A_f, as quoted in docs/analytic.md §3.4",
+        true);
     if (box) {
       out.push_back(not_applicable(h, "quoted for cylindrical tanks only"));
       continue;
@@ -190,7 +192,7 @@ double roof_uplift_force(const Tank& tank, double crest, double freeboard, doubl
   if (!(crest > freeboard) || !std::isfinite(crest)) return 0.0;
   const double s = std::max(0.0, freeboard) / crest;
   if (tank.is_box()) {
-    // F/B = rho g d (L/pi) [sqrt(1 - s^2) - s arccos s], eta = d sin(pi x/L) (analytic.md §7)
+    // F/B = rho g d (L/pi) [sqrt(1 - s^2) - s arccos s], eta = d sin(pi x/L) (docs/analytic.md §7)
     return density * kGravity * crest * tank.length / kPi * (std::sqrt(1.0 - s * s) - s * std::acos(s)) *
            tank.width;
   }

@@ -1,4 +1,4 @@
-// Modal (Veletsos 1984) time history: one Nigam-Jennings SDOF per convective mode (analytic.md §2.1),
+// Modal (Veletsos 1984) time history: one Nigam-Jennings SDOF per convective mode (docs/analytic.md §2.1),
 // combined into free-surface elevation, pressures, base shear and overturning moment (§2.2, §2.3).
 #include <algorithm>
 #include <cmath>
@@ -84,11 +84,11 @@ void check_point(const Tank& tank, double depth, double x, double y, double z) {
 double surface_shape(const Tank& tank, const SloshingMode& mode, double x, double y) {
   if (!mode.excited) return 0.0;
   if (tank.is_box()) {
-    // c_n sin(k_n x) with c_n = (-1)^((n-1)/2) 4L/(n^2 pi^2) (analytic.md §2.2).
+    // c_n sin(k_n x) with c_n = (-1)^((n-1)/2) 4L/(n^2 pi^2) (docs/analytic.md §2.2).
     const double sign = ((mode.n - 1) / 2) % 2 ? -1.0 : 1.0;
     return sign * 0.5 * tank.length * mode.wall_coefficient * std::sin(mode.k * x);
   }
-  // R cos(theta) [2/(lambda^2-1)] J1(lambda r/R)/J1(lambda) = x (R/r) ... (analytic.md §2.3).
+  // R cos(theta) [2/(lambda^2-1)] J1(lambda r/R)/J1(lambda) = x (R/r) ... (docs/analytic.md §2.3).
   const double r = std::hypot(x, y);
   if (r == 0.0) return 0.0;
   const double lambda = mode.k * tank.radius;

@@ -1,4 +1,4 @@
-// Equivalent mechanical models: exact series and the code formulas quoted in analytic.md §3.
+// Equivalent mechanical models: exact series and the code formulas quoted in docs/analytic.md §3.
 #include <cmath>
 
 #include "slosh/analytic/modal.hpp"
@@ -14,7 +14,7 @@ double conv_height(double x, double beta) { return 1.0 - (1.0 / std::tanh(x) - b
 MechanicalModel exact(const Tank& tank, double depth, int n_modes) {
   MechanicalModel m;
   m.name = "exact";
-  m.source = "exact rigid-tank potential flow, analytic.md §2.2/§2.3 (Veletsos 1984; EN 1998-4 A.2)";
+  m.source = "exact rigid-tank potential flow, docs/analytic.md §2.2/§2.3 (Veletsos 1984; EN 1998-4 A.2)";
   const auto ip = impulsive_properties(tank, depth);
   m.impulsive_mass_ratio = ip.mass_ratio;
   m.impulsive_height_ebp_ratio = ip.height_ebp_ratio;
@@ -24,11 +24,11 @@ MechanicalModel exact(const Tank& tank, double depth, int n_modes) {
   return m;
 }
 
-// Housner (1963), analytic.md §3.1: l = L/2 (box) or R (cylinder), h = depth.
+// Housner (1963), docs/analytic.md §3.1: l = L/2 (box) or R (cylinder), h = depth.
 MechanicalModel housner(const Tank& tank, double h) {
   MechanicalModel m;
   m.name = "housner1963";
-  m.source = "Housner (1963) BSSA 53:381-387, TID-7024 ch. 6, as quoted in analytic.md §3.1";
+  m.source = "Housner (1963) BSSA 53:381-387, TID-7024 ch. 6, as quoted in docs/analytic.md §3.1";
   m.from_memory = true;
   const double l = tank.half_extent_x(), s3 = std::sqrt(3.0) * l / h;
   m.impulsive_mass_ratio = std::tanh(s3) / s3;
@@ -52,11 +52,11 @@ MechanicalModel housner(const Tank& tank, double h) {
   return m;
 }
 
-// ACI 350.3, analytic.md §3.2 (box: L; cylinder: D with 0.230, 3.68 and the IBP constant 1.937).
+// ACI 350.3, docs/analytic.md §3.2 (box: L; cylinder: D with 0.230, 3.68 and the IBP constant 1.937).
 MechanicalModel aci(const Tank& tank, double h) {
   MechanicalModel m;
   m.name = "aci350_3";
-  m.source = "ACI 350.3-06/-20 (rigid tank equations), as quoted in analytic.md §3.2";
+  m.source = "ACI 350.3-06/-20 (rigid tank equations), as quoted in docs/analytic.md §3.2";
   m.from_memory = true;
   const bool box = tank.is_box();
   const double L = box ? tank.length : 2.0 * tank.radius, r = L / h;
@@ -78,22 +78,22 @@ MechanicalModel en1998(const Tank& tank, double depth) {
   MechanicalModel m = exact(tank, depth, 1);
   m.name = "en1998_4";
   m.from_memory = true;
-  m.source =
-      tank.is_box()
-          ? "EN 1998-4:2006 A.4 (rigid rectangular, first convective mode), as quoted in analytic.md §3.3"
-          : "EN 1998-4:2006 A.2 (rigid circular = Veletsos exact, first convective mode), as quoted "
-            "in analytic.md §3.3";
+  m.source = tank.is_box()
+                 ? "EN 1998-4:2006 A.4 (rigid rectangular, first convective mode), as quoted in "
+                   "docs/analytic.md §3.3"
+                 : "EN 1998-4:2006 A.2 (rigid circular = Veletsos exact, first convective mode), as quoted "
+                   "in docs/analytic.md §3.3";
   m.note =
       "exact impulsive series and the first convective mode only (the masses do not add up to 1); the "
-      "simplified Malhotra procedure of A.3.2.2 is not given in analytic.md and is not implemented";
+      "simplified Malhotra procedure of A.3.2.2 is not given in docs/analytic.md and is not implemented";
   return m;
 }
 
-// API 650 Annex E / ASCE 7 §15.7.6, analytic.md §3.4 (circular only).
+// API 650 Annex E / ASCE 7 §15.7.6, docs/analytic.md §3.4 (circular only).
 MechanicalModel api(const Tank& tank, double h) {
   MechanicalModel m;
   m.name = "api650";
-  m.source = "API 650 Annex E / ASCE 7 §15.7.6, as quoted in analytic.md §3.4";
+  m.source = "API 650 Annex E / ASCE 7 §15.7.6, as quoted in docs/analytic.md §3.4";
   m.from_memory = true;
   if (tank.is_box()) {
     m.applicable = false;

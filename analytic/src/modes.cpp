@@ -1,4 +1,5 @@
-// Natural sloshing modes and the exact rigid (impulsive) series of a rigid tank (analytic.md §2.2, §2.3).
+// Natural sloshing modes and the exact rigid (impulsive) series of a rigid tank (docs/analytic.md §2.2,
+// §2.3).
 #include <cmath>
 
 #include <gsl/gsl_errno.h>
@@ -39,7 +40,7 @@ SloshingMode box_mode(const Tank& tank, double depth, int n) {
   m.excited = (n % 2) == 1;
   m.k = n * kPi / tank.length;
   const double kh = m.k * depth;
-  m.omega = std::sqrt(kGravity * m.k * std::tanh(kh));  // analytic.md §2.2: w^2 = g k tanh(kH)
+  m.omega = std::sqrt(kGravity * m.k * std::tanh(kh));  // docs/analytic.md §2.2: w^2 = g k tanh(kH)
   m.period = 2.0 * kPi / m.omega;
   if (m.excited) {
     const double n2pi2 = static_cast<double>(n) * n * kPi * kPi;
@@ -57,7 +58,7 @@ SloshingMode cylinder_mode(const Tank& tank, double depth, int n, double lambda)
   m.excited = true;
   m.k = lambda / tank.radius;
   const double lg = lambda * depth / tank.radius;       // lambda_n * gamma
-  m.omega = std::sqrt(kGravity * m.k * std::tanh(lg));  // analytic.md §2.3
+  m.omega = std::sqrt(kGravity * m.k * std::tanh(lg));  // docs/analytic.md §2.3
   m.period = 2.0 * kPi / m.omega;
   m.wall_coefficient = 2.0 / (lambda * lambda - 1.0);
   m.mass_ratio = 2.0 * std::tanh(lg) / (lg * (lambda * lambda - 1.0));
@@ -115,7 +116,7 @@ std::vector<SloshingMode> natural_modes(const Tank& tank, double depth, int n_mo
 
 namespace {
 
-// Sums of the impulsive series (analytic.md §2.2 box, §2.3 cylinder) over m = 0..kTerms-1, with the
+// Sums of the impulsive series (docs/analytic.md §2.2 box, §2.3 cylinder) over m = 0..kTerms-1, with the
 // leading-order tail sum_{m>=M} f(m) ~ integral from M - 1/2 (midpoint rule) added to the slowly
 // converging non-alternating sums. Remaining error O(M^-4) ~ 1e-13 relative for M = 1500 (the unit test
 // compares with a 40000-term brute-force sum).
@@ -167,7 +168,7 @@ ImpulsiveProperties cylinder_impulsive(const Tank& tank, double depth) {
   ImpulsiveProperties p;
   p.mass_ratio = 2.0 * gamma * s3;  // m_i/m = 2 gamma sum r/nu^3
   p.height_ebp_ratio = sh / s3;
-  p.height_ibp_ratio = p.height_ebp_ratio + sb / (gamma * s3);  // analytic.md §2.3 h'_i
+  p.height_ibp_ratio = p.height_ebp_ratio + sb / (gamma * s3);  // docs/analytic.md §2.3 h'_i
   return p;
 }
 

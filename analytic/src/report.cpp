@@ -45,7 +45,7 @@ std::string models_text(const std::vector<MechanicalModel>& models, const Tank& 
                               tank.spec(), depth, tank.liquid_mass(depth));
   s += "# masses as fractions of the liquid mass, heights as fractions of the depth; EBP/IBP = "
        "excluding/including "
-       "base pressure; [M] = formula as quoted (from memory) in analytic.md\n";
+       "base pressure; [M] = formula as quoted (from memory) in docs/analytic.md\n";
   s += fmt::format("{:<16} {:<11} {:>8} {:>8} {:>8} {:>4} {:>9}\n", "model", "part", "mass", "h_EBP", "h_IBP",
                    "mode", "period_s");
   for (const auto& m : models) {
@@ -113,7 +113,8 @@ nlohmann::json design_json(const DesignResult& r) {
   j["roof_estimate_note"] =
       "static-head uplift F = rho g R^2 d Phi(f/d) (cylinder) or rho g B d (L/pi)[sqrt(1-s^2) - s acos s] "
       "(box), "
-      "first-mode crest d, flat roof at freeboard f (analytic.md §7; order-of-magnitude check, not a code "
+      "first-mode crest d, flat roof at freeboard f (docs/analytic.md §7; order-of-magnitude check, not a "
+      "code "
       "value)";
   return j;
 }
@@ -139,7 +140,7 @@ std::string design_text(const DesignResult& r, const Tank& tank) {
     s += fmt::format("{:<13} {:>12.5g} {:>12.5g} {:>12.5g} {:>13.5g} {:>13.5g}\n", f.model, f.impulsive_shear,
                      f.convective_shear, f.base_shear, f.moment_ebp, f.moment_ibp);
   s += "# Q, M: SRSS of impulsive (m_i PGA) and convective (modal SRSS of m_cn PSA(T_n)); roof uplift: "
-       "analytic.md §7\n";
+       "docs/analytic.md §7\n";
   return s;
 }
 

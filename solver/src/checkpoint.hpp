@@ -1,7 +1,7 @@
 #pragma once
-// Checkpoints (solver.md section 4): the full state at a step boundary, written atomically (temp + rename).
-// With the particle order, step counter (Shepard phase), time step and the output bookkeeping restored, a
-// resumed run continues bitwise as the uninterrupted one.
+// Checkpoints (docs/solver.md section 4): the full state at a step boundary, written atomically (temp +
+// rename). With the particle order, step counter (Shepard phase), time step and the output bookkeeping
+// restored, a resumed run continues bitwise as the uninterrupted one.
 #include <cstdint>
 #include <filesystem>
 #include <string>

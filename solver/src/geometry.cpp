@@ -1,4 +1,4 @@
-// Tank model and particle counts (solver.md section 2).
+// Tank model and particle counts (docs/solver.md section 2).
 #include "geometry.hpp"
 
 #include <algorithm>

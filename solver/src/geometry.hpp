@@ -1,9 +1,10 @@
 #pragma once
-// Particle placement (solver.md section 2): a lattice of horizontal spacing dx for the liquid (its vertical
-// spacing set so that the still-water depth is exact, TankModel), boundary particles outside the inner
-// surface in n_layers layers; cylinder walls on smooth rings, and by default the cylinder's liquid on rings
-// too (a Cartesian disc cannot conform to them). Each particle sits at the centre of the cell it stands for,
-// so the inner surface lies half way between the outermost liquid layer and the innermost boundary layer.
+// Particle placement (docs/solver.md section 2): a lattice of horizontal spacing dx for the liquid (its
+// vertical spacing set so that the still-water depth is exact, TankModel), boundary particles outside the
+// inner surface in n_layers layers; cylinder walls on smooth rings, and by default the cylinder's liquid on
+// rings too (a Cartesian disc cannot conform to them). Each particle sits at the centre of the cell it stands
+// for, so the inner surface lies half way between the outermost liquid layer and the innermost boundary
+// layer.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,10 +18,10 @@ namespace slosh::solver::detail {
 enum BoundaryType : std::uint8_t { kBottom = 0, kWall = 1, kRoof = 2 };
 
 /// The tank as the particles represent it. Horizontally the box sides are rounded to whole multiples of dx;
-/// vertically the still-water depth D and the roof height H are exact (solver.md section 2: at the 95 % fill
-/// the freeboard is the quantity under study): the liquid and the bottom layers are cells of
-/// dz = D / round(D/dx), the interior above the liquid cells of dz_air = (H - D) / round((H - D)/dx), the
-/// roof layers cells of dx. Where D and H are whole multiples of dx this is the one lattice of spacing dx.
+/// vertically the still-water depth D and the roof height H are exact (docs/solver.md section 2: at the 95 %
+/// fill the freeboard is the quantity under study): the liquid and the bottom layers are cells of dz = D /
+/// round(D/dx), the interior above the liquid cells of dz_air = (H - D) / round((H - D)/dx), the roof layers
+/// cells of dx. Where D and H are whole multiples of dx this is the one lattice of spacing dx.
 struct TankModel {
   bool box = true;
   double half_x = 1.5, half_y = 1.5;  ///< box: inner half sizes, m (cylinder: radius)
@@ -39,7 +40,7 @@ struct TankModel {
   double cell_area = 0.0025;
   double probe_x = 1.4;        ///< |x| of the wall elevation lines (probe_inset inside; default 2h)
   double probe_x_outer = 1.3;  ///< |x| of the second elevation line, h further in (wall extrapolation)
-  double pressure_x = 1.45;    ///< |x| of the wall pressure lines (one h inside, solver.md section 3)
+  double pressure_x = 1.45;    ///< |x| of the wall pressure lines (one h inside, docs/solver.md section 3)
   int pressure_points = 60;    ///< wall pressure samples every dx from dx/2 up to the roof
 
   /// Height of the centre of layer k (k < 0: bottom layers, k >= nz_tank: roof layers), m.
@@ -73,7 +74,8 @@ inline int ring_particles(double r, double dx) {
 /// First zero of J1' (lambda_1 = 1.8411837813...), by bisection on J1'(x) = J0(x) - J1(x)/x.
 double bessel_j1_prime_zero();
 
-/// Initial first-mode surface elevation at plan position (x, y) for wall amplitude A (solver.md / issue 4).
+/// Initial first-mode surface elevation at plan position (x, y) for wall amplitude A (docs/solver.md §6 test
+/// 4).
 double initial_eta(const TankModel& m, double amplitude, double x, double y);
 
 /// Calls fluid(pos) for each liquid particle and boundary(pos, type) for each boundary particle, in a fixed

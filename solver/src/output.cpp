@@ -1,4 +1,4 @@
-// Output files of a run (solver.md section 3). Whole files are written atomically (temp + rename).
+// Output files of a run (docs/solver.md section 3). Whole files are written atomically (temp + rename).
 #include "output.hpp"
 
 #include <cstring>
@@ -17,7 +17,7 @@ std::string per_width(const SimulationConfig& c, const char* unit) {
 
 std::string probes_header(const SimulationConfig& c, const TankModel& m) {
   std::ostringstream o;
-  o << "# slosh " << SLOSH_VERSION << " SPH probes (solver.md section 3)\n";
+  o << "# slosh " << SLOSH_VERSION << " SPH probes (docs/solver.md section 3)\n";
   o << "# tank " << c.tank.spec() << ", fill " << c.fill << " m, dim " << c.dim << ", dx " << c.dx
     << " m, motion " << c.excitation.label << ", start " << c.start << " s\n";
   o << fmt::format(
@@ -62,7 +62,7 @@ std::string probe_line(const ProbeRow& r) {
 
 std::string health_header(const SimulationConfig& c) {
   std::ostringstream o;
-  o << "# slosh SPH health (solver.md section 3): particles beyond the inner surface (must stay 0), max "
+  o << "# slosh SPH health (docs/solver.md section 3): particles beyond the inner surface (must stay 0), max "
        "speed "
        "relative to the tank m/s, liquid density range kg/m^3,\n";
   o << "# max displacement from the initial position m (-1 when not tracked), vertical force on the bottom "

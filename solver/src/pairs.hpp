@@ -1,5 +1,5 @@
 #pragma once
-// The pair loop, written once (solver.md section 5): for_range visits the particles b of one contiguous
+// The pair loop, written once (docs/solver.md section 5): for_range visits the particles b of one contiguous
 // range in blocks of kLanes, computes r_ab and the support mask, and hands each lane to an interaction
 // "op" that accumulates into per-lane sums. The lanes are independent, so the compiler vectorises the lane
 // loop without reassociating sums; lanes are combined in a fixed order (results independent of threads).
@@ -18,7 +18,7 @@
 
 namespace slosh::solver::detail {
 
-/// Constants of one run derived from the configuration (solver.md section 1).
+/// Constants of one run derived from the configuration (docs/solver.md section 1).
 struct Params {
   double dx = 0.0, h = 0.0, rho0 = 1000.0, B = 0.0, gamma = 7.0, c0 = 0.0, g = 9.81;
   double mass = 0.0;       ///< liquid particle mass, kg (kg/m in 2D)
@@ -296,7 +296,7 @@ inline Source<D, T> source_t(const Boundary<D>& bd) {
     return source(bd);
 }
 
-/// Tensile term R of Monaghan (2000) from pr = P/rho^2 (solver.md: 0.01 P/rho^2 if P > 0, else 0.2
+/// Tensile term R of Monaghan (2000) from pr = P/rho^2 (docs/solver.md: 0.01 P/rho^2 if P > 0, else 0.2
 /// |P|/rho^2).
 inline double tensile_r(double pr) { return pr > 0.0 ? 0.01 * pr : -0.2 * pr; }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Particle storage (structure of arrays) and the cell grid (solver.md section 5). Liquid particles are
+// Particle storage (structure of arrays) and the cell grid (docs/solver.md section 5). Liquid particles are
 // counting-sorted by cell at every step; boundary particles never move and are sorted once. The grid's cell
 // side is h plus half a skin and a particle gathers from the cells within two of its own (candidates within
 // 2h + skin: about 3.7 per real neighbour in 3D, against 6.4 with cells of 2h), so a stale sort stays valid

@@ -1,4 +1,4 @@
-// Probes (solver.md section 3). Sums are taken per fixed block and combined in block order so that every
+// Probes (docs/solver.md section 3). Sums are taken per fixed block and combined in block order so that every
 // probe is bitwise independent of the thread count.
 #include "probes.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Probes of solver.md section 3: wall elevation, kinetic energy, roof force, base shear and moment, wall
+// Probes of docs/solver.md section 3: wall elevation, kinetic energy, roof force, base shear and moment, wall
 // pressure profiles and health figures, measured from the current state.
 #include <cstddef>
 #include <vector>

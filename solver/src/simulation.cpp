@@ -1,4 +1,4 @@
-// run_simulation: the time loop, output schedule, checkpoints and resume (solver.md sections 3 and 4).
+// run_simulation: the time loop, output schedule, checkpoints and resume (docs/solver.md sections 3 and 4).
 #include "slosh/solver/simulation.hpp"
 
 #include <unistd.h>

@@ -1,4 +1,5 @@
-// WCSPH state set-up, sorting, equation of state, Shepard filter and health checks (solver.md 1, 2, 4, 5).
+// WCSPH state set-up, sorting, equation of state, Shepard filter and health checks (docs/solver.md 1, 2, 4,
+// 5).
 #include "sph.hpp"
 
 #include <algorithm>
@@ -12,7 +13,7 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   const int d = c.dim;
   p.dx = c.dx;
   p.h = c.smoothing_length();
-  // m = rho0 x the volume a particle stands for (solver.md sections 1, 2): rho0 dx^d on the one lattice;
+  // m = rho0 x the volume a particle stands for (docs/solver.md sections 1, 2): rho0 dx^d on the one lattice;
   // rho0 dx^(d-1) dz where the depth is not whole layers; the cylinder's liquid rings hold pi R^2 D exactly.
   const bool lattice = m.uniform && m.cell_area == std::pow(c.dx, d - 1);
   p.mass = lattice ? c.rho0 * std::pow(c.dx, d) : c.rho0 * m.particle_volume();
@@ -52,7 +53,7 @@ Sim<D>::Sim(const SimulationConfig& config, bool allocate) : cfg(config) {
   } else {
     ker = Kernel<D>(p.kernel, p.h);
   }
-  const double wdp = ker.w(p.h / 1.5);  // Monaghan (2000): dp = h/1.5 (solver.md)
+  const double wdp = ker.w(p.h / 1.5);  // Monaghan (2000): dp = h/1.5 (docs/solver.md)
   p.inv_wdp = 1.0 / wdp;
   dt = cfg.first_dt;
   if (!allocate) return;
@@ -79,8 +80,8 @@ void Sim<D>::place() {
       cfg, model, [&](const Vec<D>&) { ++nf; }, [&](const Vec<D>&, std::uint8_t) { ++nb; });
   f.resize(nf, cfg.track_displacement);
   bd.resize(nb);
-  // Hydrostatic density: Tait inverted at P = rho0 g (depth - z) (solver.md section 1); with an initial tilt
-  // the depth is the local surface height of the column.
+  // Hydrostatic density: Tait inverted at P = rho0 g (depth - z) (docs/solver.md section 1); with an initial
+  // tilt the depth is the local surface height of the column.
   auto hydro_rho = [&](double head) {
     const double P = head > 0.0 ? p.rho0 * p.g * head : 0.0;
     return p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
@@ -113,9 +114,10 @@ void Sim<D>::setup_grid() {
   hi.fill(-std::numeric_limits<double>::max());
   for (std::size_t k = 0; k < bd.n; ++k)
     for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], bd.x[d][k]), hi[d] = std::max(hi[d], bd.x[d][k]);
-  // Cells of (2h + skin) / kReach: the sort stays valid while no particle moved more than skin/2 (solver.md
-  // 5). Cells of h and of 2h measured the same with the AVX-512 compaction (bench/sph, 3D dx 0.05: 2.0e8
-  // pairs/s per core both); cells of h give the scalar compaction of other CPUs 1.7x fewer candidates.
+  // Cells of (2h + skin) / kReach: the sort stays valid while no particle moved more than skin/2
+  // (docs/solver.md 5). Cells of h and of 2h measured the same with the AVX-512 compaction (bench/sph, 3D dx
+  // 0.05: 2.0e8 pairs/s per core both); cells of h give the scalar compaction of other CPUs 1.7x fewer
+  // candidates.
   const double skin = 0.05 * p.h;
   g.setup(lo, hi, (2.0 * p.h + skin) / Grid<D>::kReach, skin);
   g.key.assign(std::max(f.n, bd.n) + kLanes, 0);
@@ -281,7 +283,7 @@ void Sim<D>::check_health() {
     return;
   }
   if (bad_since < 0.0) bad_since = t;
-  // "For long": 0.05 s (hundreds of steps) outside [0.9, 1.1] rho0 (solver.md section 4).
+  // "For long": 0.05 s (hundreds of steps) outside [0.9, 1.1] rho0 (docs/solver.md section 4).
   if (t - bad_since > 0.05) {
     const bool low = rmin < 0.9 * p.rho0;
     throw NumericalError(

@@ -1,5 +1,5 @@
 #pragma once
-// The WCSPH state and its time step (solver.md sections 1, 2 and 5), templated on the dimension D.
+// The WCSPH state and its time step (docs/solver.md sections 1, 2 and 5), templated on the dimension D.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -26,7 +26,7 @@ struct EvalStats {
 };
 
 /// Extremes and impulse of a force over one output interval, from its value at every time step (an impact
-/// lasts milliseconds: one sample per interval misses it, solver.md section 3).
+/// lasts milliseconds: one sample per interval misses it, docs/solver.md section 3).
 struct ForceWindow {
   double hi = -std::numeric_limits<double>::infinity();
   double lo = std::numeric_limits<double>::infinity();
@@ -83,7 +83,7 @@ class Sim {
   void equation_of_state();
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
-  /// Shepard filter of the liquid densities (solver.md section 1).
+  /// Shepard filter of the liquid densities (docs/solver.md section 1).
   void shepard();
   /// The CFL time step from the last evaluation.
   double cfl_dt() const;

@@ -49,7 +49,7 @@ template <int D, KernelKind K, class T, bool General, bool Moving>
   return op;
 }
 
-/// Rates of the liquid and boundary particles of cells [lo, hi): the solver's hot loop (solver.md 1, 5).
+/// Rates of the liquid and boundary particles of cells [lo, hi): the solver's hot loop (docs/solver.md 1, 5).
 template <int D, KernelKind K, class T, bool General>
 SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::size_t hi) {
   const Params& p = sim.p;
@@ -74,7 +74,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
       op.src = bs, op.p = pc_wall;
       gather<D, false>(g, rows, g.bstart, bs.x, xa, rc2, op, s, avx512);
-      // Body forces in the tank frame: gravity and f_frame = -a_g along x (solver.md, Excitation).
+      // Body forces in the tank frame: gravity and f_frame = -a_g along x (docs/solver.md, Excitation).
       double amag = 0.0, umag = 0.0, check = 0.0;
       for (int d = 0; d < D; ++d) {
         double acc = lane_sum(s.acc[d]);
@@ -97,7 +97,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     }
     // Boundary particles: the continuity equation from liquid neighbours (boundaries are at rest), and the
     // force of the liquid on them, m_a times the pair terms with the liquid-wall constants: the reaction to
-    // the liquid's acceleration from these pairs (momentum-consistent probes, solver.md section 3).
+    // the liquid's acceleration from these pairs (momentum-consistent probes, docs/solver.md section 3).
     for (std::size_t a = b0; a < b1; ++a) {
       std::array<T, D> xa;
       const auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.pr[a], xa);

@@ -1,4 +1,4 @@
-// Record readers (spectra.md "Record formats"): PEER AT2 (three header styles), the 4-line El Centro
+// Record readers (docs/spectra.md "Record formats"): PEER AT2 (three header styles), the 4-line El Centro
 // ("Peknold") style, USGS SMC, ESM/ISESD ASCII, two-column time/acceleration text or CSV, one column.
 // Lines come from slosh::read_lines, which accepts LF, CRLF and CR CR LF.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// RotD50 / RotD100 (Boore 2010; spectra.md §1.5): rotate the two displacement responses over 180 angles.
+// RotD50 / RotD100 (Boore 2010; docs/spectra.md §1.5): rotate the two displacement responses over 180 angles.
 #include <algorithm>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Response spectra by the Nigam-Jennings recurrence (spectra.md §1.2) with oscillators of several
+// Response spectra by the Nigam-Jennings recurrence (docs/spectra.md §1.2) with oscillators of several
 // periods advancing together in SIMD lanes: the recurrence is serial in time but independent across
 // periods, so 16 oscillators share each broadcast excitation sample.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Frequency-domain SDOF response (spectra.md §1.5, after pyrotd/Kottke), the independent cross-check of
+// Frequency-domain SDOF response (docs/spectra.md §1.5, after pyrotd/Kottke), the independent cross-check of
 // NJ. With the e^{+i w_f t} synthesis convention (FFTW backward), d/dt -> i w_f and
 // H_sd(f) = 1 / (w_f^2 - w^2 - 2 i zeta w w_f) solves u'' + 2 zeta w u' + w^2 u = -a_g.
 // Circular wrap-around is avoided by a trailing zero pad of ln(100)/(zeta w) s (free vibration decays

@@ -11,7 +11,7 @@
 namespace slosh::spectra {
 
 namespace {
-// Boore (2003) Table/eq. constants as fixed in spectra.md.
+// Boore (2003) Table/eq. constants as fixed in docs/spectra.md.
 constexpr double kRadiation = 0.55, kPartition = 0.70710678118654752, kFreeSurface = 2.0;
 constexpr double kRho = 2.8, kBeta = 3.5, kR0 = 1.0;  // g/cm^3, km/s, km
 constexpr double kEps = 0.2, kEta = 0.05;             // Saragoni-Hart window shape

@@ -1,4 +1,4 @@
-// Spectral sources, design sloshing heights, SRSS forces and the roof-uplift estimate (analytic.md §7).
+// Spectral sources, design sloshing heights, SRSS forces and the roof-uplift estimate (docs/analytic.md §7).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,7 +25,7 @@ SpectralSource power_law(double damping) {
 }
 }  // namespace
 
-TEST_CASE("roof uplift Φ(f/d) for the cylinder matches analytic.md §7 (0.812, 0.466, 0.213, 0.056)") {
+TEST_CASE("roof uplift Φ(f/d) for the cylinder matches docs/analytic.md §7 (0.812, 0.466, 0.213, 0.056)") {
   // The doc prints 3 decimals from an unstated quadrature; ours gives 0.8122, 0.4658, 0.2127, 0.05546, so
   // the last value is 0.00054 below the printed 0.056: checked against the doc within 1e-3, and tightly
   // against an independent 2-D midpoint quadrature of (cos(theta) J1(l1 xi)/J1(l1) - f/d)+ xi (error ~1e-5).
@@ -45,7 +45,8 @@ TEST_CASE("roof uplift Φ(f/d) for the cylinder matches analytic.md §7 (0.812, 
       }
     }
     CHECK(std::abs(phi - q) < 1e-4);
-    MESSAGE("Phi(" << s[i] << ") = " << phi << " (2-D midpoint " << q << ", analytic.md " << doc[i] << ")");
+    MESSAGE("Phi(" << s[i] << ") = " << phi << " (2-D midpoint " << q << ", docs/analytic.md " << doc[i]
+                   << ")");
   }
   CHECK(cylinder_roof_phi(1.0) == 0.0);
 }
@@ -129,7 +130,7 @@ TEST_CASE("design values: first-mode coefficients 0.405 L and 0.837 R, SRSS >= f
         CHECK(h.equivalent_head == doctest::Approx(h.height - 0.15));
       }
     }
-    // 0.405 L (box) and 0.837 R (cylinder): analytic.md §2.2 / §2.3 first-mode peak coefficients.
+    // 0.405 L (box) and 0.837 R (cylinder): docs/analytic.md §2.2 / §2.3 first-mode peak coefficients.
     CHECK(mode1 ==
           doctest::Approx((t.is_box() ? 0.4053 * 3.0 : 0.83683 * 1.744) * sa / kGravity).epsilon(2e-4));
     CHECK(srss >= mode1);

@@ -1,4 +1,4 @@
-// Modal time history against closed forms (analytic.md §2.1), the quasi-static limit, convergence in the
+// Modal time history against closed forms (docs/analytic.md §2.1), the quasi-static limit, convergence in the
 // number of modes, the pressure series, and thread-count independence.
 #include <algorithm>
 #include <array>
@@ -29,7 +29,7 @@ double broadband(double t, double /*unused*/) {
                 0.6 * std::sin(23.9 * t + 2.0));
 }
 
-// Closed-form undamped D_n (analytic.md §2.1) for a_g = a0 sin(W t), times w^2.
+// Closed-form undamped D_n (docs/analytic.md §2.1) for a_g = a0 sin(W t), times w^2.
 double closed_A(double t, double w, double W, double a0) {
   if (W == w) return -a0 / 2.0 * (std::sin(w * t) - w * t * std::cos(w * t));
   return -a0 * w * w / (w * w - W * W) * (std::sin(W * t) - W / w * std::sin(w * t));
@@ -77,7 +77,7 @@ void check_harmonic(const Tank& t, double H, bool resonant) {
 double ramp(double t, double a0) { return t < 10.0 ? a0 * 0.5 * (1.0 - std::cos(kPi * t / 10.0)) : a0; }
 }  // namespace
 
-TEST_CASE("harmonic base motion, off resonance: modal integration vs closed form (analytic.md §2.1)") {
+TEST_CASE("harmonic base motion, off resonance: modal integration vs closed form (docs/analytic.md §2.1)") {
   check_harmonic(Tank::parse("box:L=3,B=3,H=3"), 2.0, false);
   check_harmonic(Tank::parse("cylinder:R=1.744,H=3"), 2.0, false);
 }
@@ -89,7 +89,7 @@ TEST_CASE("harmonic base motion at resonance: linear growth matches the closed f
 
 TEST_CASE("quasi-static limit: eta = -x a_g/g, Q = m a_g, M = m a_g H/2") {
   // Sign: with the -a_g forcing of §2.1 a tank accelerating towards +x lowers the +x wall, so the
-  // static tilt is eta = -x a_g/g (analytic.md §2.2 writes x a_g/g as a magnitude).
+  // static tilt is eta = -x a_g/g (docs/analytic.md §2.2 writes x a_g/g as a magnitude).
   for (const char* spec : {"box:L=3,B=3,H=3", "cylinder:R=1.744,H=3"}) {
     const Tank t = Tank::parse(spec);
     const double H = 2.0, a0 = 1.2;

@@ -1,4 +1,5 @@
-// Mechanical models (Housner 1963, ACI 350.3, EN 1998-4, API 650) against analytic.md §3 tables and values.
+// Mechanical models (Housner 1963, ACI 350.3, EN 1998-4, API 650) against docs/analytic.md §3 tables and
+// values.
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -16,7 +17,8 @@ double round_to(double v, int decimals) {
 }
 }  // namespace
 
-TEST_CASE("analytic.md §3.1 comparison table (rectangular, H/L 0.2-1.5): exact, Housner and ACI columns") {
+TEST_CASE(
+    "docs/analytic.md §3.1 comparison table (rectangular, H/L 0.2-1.5): exact, Housner and ACI columns") {
   // Columns: H/L, m_i exact, Housner, m_c1 exact, "Housner", h_i exact, ACI, h'_i exact, ACI, h_c1 exact,
   // ACI.
   const double tab[6][11] = {
@@ -51,17 +53,18 @@ TEST_CASE("analytic.md §3.1 comparison table (rectangular, H/L 0.2-1.5): exact,
   }
 }
 
-TEST_CASE("Housner's masses add up to more than m (1.027 at H/L = 0.5, analytic.md §3.1)") {
+TEST_CASE("Housner's masses add up to more than m (1.027 at H/L = 0.5, docs/analytic.md §3.1)") {
   const auto ho = mechanical_model("housner1963", Tank::parse("box:L=1,B=1,H=10"), 0.5);
   CHECK(round_to(ho.impulsive_mass_ratio + ho.convective[0].mass_ratio, 3) == 1.027);
 }
 
-TEST_CASE("API 650 convective period: D = 40 m, H = 20 m gives 6.7482 s vs exact 6.78 s (analytic.md §3.4)") {
+TEST_CASE(
+    "API 650 convective period: D = 40 m, H = 20 m gives 6.7482 s vs exact 6.78 s (docs/analytic.md §3.4)") {
   const Tank t = Tank::parse("cylinder:D=40,H=30");
   const auto api = mechanical_model("api650", t, 20.0);
   CHECK(round_to(api.convective[0].period, 4) == 6.7482);
-  // analytic.md quotes 6.7814 s exact (digitalmodel golden test). That value is for g = 9.80665; with the
-  // study's g = 9.81 the exact period is 6.7814 * sqrt(9.80665/9.81) = 6.7802 s (T ~ g^-1/2).
+  // docs/analytic.md quotes 6.7814 s exact (digitalmodel golden test). That value is for g = 9.80665; with
+  // the study's g = 9.81 the exact period is 6.7814 * sqrt(9.80665/9.81) = 6.7802 s (T ~ g^-1/2).
   const double T1 = sloshing_modes(t, 20.0, 1)[0].period;
   CHECK(T1 == doctest::Approx(6.7814 * std::sqrt(9.80665 / 9.81)).epsilon(1e-4));
   CHECK(std::abs(api.convective[0].period / T1 - 1.0) < 0.01);  // "<1 %"

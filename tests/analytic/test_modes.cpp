@@ -1,4 +1,5 @@
-// Natural modes, J1' zeros, and the exact mass / height series against analytic.md §2 and paper.md Table 2.
+// Natural modes, J1' zeros, and the exact mass / height series against docs/analytic.md §2 and docs/study.md
+// §6 Table 2.
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -17,7 +18,7 @@ double round_to(double v, int decimals) {
 }  // namespace
 
 TEST_CASE("J1' zeros: tabulated values and residual below 1e-12") {
-  // Abramowitz & Stegun Table 9.5 (j'_{1,s}, 5 decimals). analytic.md §2.3 lists the same first five to
+  // Abramowitz & Stegun Table 9.5 (j'_{1,s}, 5 decimals). docs/analytic.md §2.3 lists the same first five to
   // 4 decimals; its values 6-8 (18.0160, 21.1660, 24.1484) do not match A&S (18.01553, 21.16437, 24.31133).
   const double as[] = {1.84118, 5.33144, 8.53632, 11.70600, 14.86359, 18.01553, 21.16437, 24.31133};
   const double doc[] = {1.8412, 5.3314, 8.5363, 11.7060, 14.8636};
@@ -36,7 +37,8 @@ TEST_CASE("J1' zeros: tabulated values and residual below 1e-12") {
 
 TEST_CASE("paper Table 2, circular: R = 1.744 m reproduces the printed periods") {
   const Tank t = Tank::parse("cylinder:R=1.744,H=3");
-  const double fills[] = {1.0, 2.0, 2.55, 2.85}, paper[] = {2.205, 1.981, 1.961, 1.957};  // paper.md Table 2
+  const double fills[] = {1.0, 2.0, 2.55, 2.85},
+               paper[] = {2.205, 1.981, 1.961, 1.957};  // docs/study.md §6 Table 2
   for (int i = 0; i < 4; ++i) {
     const double T1 = sloshing_modes(t, fills[i], 1)[0].period;
     MESSAGE("H = " << fills[i] << " m: T1 = " << T1 << " s, paper " << paper[i]);
@@ -45,8 +47,8 @@ TEST_CASE("paper Table 2, circular: R = 1.744 m reproduces the printed periods")
 }
 
 TEST_CASE("paper Table 2, rectangular: L = 3.0 m within 0.5 %") {
-  // Not exact by design: no single L fits all four printed periods (analytic.md §1); L = 3.0 m is 0.3-0.5 %
-  // short at the deep fills. 0.5 % is the spread analytic.md §1 documents.
+  // Not exact by design: no single L fits all four printed periods (docs/analytic.md §1); L = 3.0 m is
+  // 0.3-0.5 % short at the deep fills. 0.5 % is the spread docs/analytic.md §1 documents.
   const Tank t = Tank::parse("box:L=3,B=3,H=3");
   const double fills[] = {1.0, 2.0, 2.55, 2.85}, paper[] = {2.218, 1.997, 1.978, 1.974};
   for (int i = 0; i < 4; ++i) {
@@ -57,7 +59,7 @@ TEST_CASE("paper Table 2, rectangular: L = 3.0 m within 0.5 %") {
   }
 }
 
-TEST_CASE("analytic.md §2.3 table: circular R = 1.744 m, every exact column to the printed digits") {
+TEST_CASE("docs/analytic.md §2.3 table: circular R = 1.744 m, every exact column to the printed digits") {
   // Columns H, gamma, T1, m_c1/m, m_c2/m, m_i/m, h_c1/H, h'_c1/H, h_i/H, h'_i/H (header row lost in the doc).
   const double tab[4][10] = {{1.00, 0.573, 2.2050, 0.6215, 0.0238, 0.3438, 0.542, 1.292, 0.400, 1.253},
                              {2.00, 1.147, 1.9812, 0.3849, 0.0119, 0.5977, 0.629, 0.745, 0.407, 0.650},
@@ -81,7 +83,8 @@ TEST_CASE("analytic.md §2.3 table: circular R = 1.744 m, every exact column to 
 }
 
 TEST_CASE(
-    "analytic.md §2 table (after §2.3): rectangular L = 3.0 m, every exact column to the printed digits") {
+    "docs/analytic.md §2 table (after §2.3): rectangular L = 3.0 m, every exact column to the printed "
+    "digits") {
   // Columns H, T1, m_c1/m, m_i/m, h_c1/H, h'_c1/H, h_i/H, h'_i/H.
   const double tab[4][8] = {{1.00, 2.2186, 0.6043, 0.3557, 0.541, 1.306, 0.402, 1.210},
                             {2.00, 1.9903, 0.3755, 0.6045, 0.627, 0.747, 0.409, 0.645},
@@ -116,13 +119,13 @@ TEST_CASE("rectangular modes: all n listed, odd ones excited, w^2 = g k tanh(kH)
   CHECK(ex[0].n == 1);
   CHECK(ex[1].n == 3);
   CHECK(ex[2].n == 5);
-  // Wall coefficients 8/(n^2 pi^2) of analytic.md §2.2: 0.81057, 0.09006, 0.03242.
+  // Wall coefficients 8/(n^2 pi^2) of docs/analytic.md §2.2: 0.81057, 0.09006, 0.03242.
   CHECK(round_to(ex[0].wall_coefficient, 5) == 0.81057);
   CHECK(round_to(ex[1].wall_coefficient, 5) == 0.09006);
   CHECK(round_to(ex[2].wall_coefficient, 5) == 0.03242);
 }
 
-TEST_CASE("circular wall coefficients 2/(lambda^2-1) match analytic.md §2.3") {
+TEST_CASE("circular wall coefficients 2/(lambda^2-1) match docs/analytic.md §2.3") {
   const auto m = sloshing_modes(Tank::parse("cylinder:R=1.744,H=3"), 2.0, 6);
   const double doc[] = {0.83683, 0.07293, 0.02783, 0.01470, 0.00909, 0.00618};
   for (int i = 0; i < 6; ++i) CHECK(round_to(m[i].wall_coefficient, 5) == doc[i]);
@@ -145,8 +148,9 @@ TEST_CASE("mass sums m_i + sum m_cn = m: residual is the omitted convective tail
                                : 2.0 * t.radius / (kPi * kPi * kPi * H) / (2.0 * (N - 1) * (N - 1));
       CHECK(1.0 - s - tail >= -1e-12);
       CHECK(1.0 - s - tail <= bound + 1e-12);
-      // analytic.md quotes 1e-4 (box) / 2e-4 (cylinder, 8 modes); with 8 modes the exact tail is 2.6e-4 to
-      // 8.3e-4 at the study's fills (it scales as 1/(N^2 gamma)), so 1e-4 needs more modes: 40 suffice here.
+      // docs/analytic.md quotes 1e-4 (box) / 2e-4 (cylinder, 8 modes); with 8 modes the exact tail is 2.6e-4
+      // to 8.3e-4 at the study's fills (it scales as 1/(N^2 gamma)), so 1e-4 needs more modes: 40 suffice
+      // here.
       double s40 = ip.mass_ratio;
       for (int i = 0; i < 40; ++i) s40 += many[static_cast<std::size_t>(i)].mass_ratio;
       CHECK(std::abs(1.0 - s40) < (H < 0.5 ? 2e-4 : 1e-4));

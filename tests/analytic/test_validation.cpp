@@ -1,5 +1,6 @@
 // Validation on the real Kobe 1995 KJMA 000 record scaled to PGA 0.6 g (the paper's excitation level):
-// peak wall elevation of the modal solution vs the response-spectrum estimate (analytic.md §2.2, §2.3, §4.3).
+// peak wall elevation of the modal solution vs the response-spectrum estimate (docs/analytic.md §2.2, §2.3,
+// §4.3).
 #include <algorithm>
 #include <cmath>
 
@@ -58,7 +59,7 @@ TEST_CASE("Kobe 0.6 g: peak wall elevation vs first-mode spectral estimate 0.405
     for (double a : r.A[0]) e1 = std::max(e1, std::abs(half * r.modes[0].wall_coefficient * a / kGravity));
     CHECK(e1 == doctest::Approx(est).epsilon(1e-12));
     // Paper Table 3 (SPH, Kobe at 67 %): rect 0.51 m, circ 0.64 m. Printed for comparison, not asserted:
-    // the paper's Kobe station/component is unknown (paper.md) and SPH is nonlinear.
+    // the paper's Kobe station/component is unknown (docs/study.md §6) and SPH is nonlinear.
     MESSAGE("paper Table 3 SPH amplitude (Kobe, 67 %): " << (t.is_box() ? 0.51 : 0.64) << " m");
   }
 }

@@ -1,4 +1,4 @@
-# slosh::solver tests. Unit tests (fast, also run under ASan) and the physical verification of solver.md
+# slosh::solver tests. Unit tests (fast, also run under ASan) and the physical verification of docs/solver.md
 # section 6 (validation label; each case runs single-threaded in about 10-100 s, see the sources). Known
 # failures (2D free decay at D/L = 0.67, 3D free decay, 3D hydrostatic) are doctest may_fail + skip: ctest
 # lists them as Skipped; run one with `solver_validation --no-skip -tc='NAME'`.

@@ -1,5 +1,6 @@
-// solver.md section 6, test 6: the same probes for 1 and 2 threads, and a checkpoint-resume run equals the
-// uninterrupted one (bitwise: the CSV text is compared byte for byte). Tiny cases (unit budget, also ASan).
+// docs/solver.md section 6, test 6: the same probes for 1 and 2 threads, and a checkpoint-resume run equals
+// the uninterrupted one (bitwise: the CSV text is compared byte for byte). Tiny cases (unit budget, also
+// ASan).
 #include <doctest/doctest.h>
 
 #include <atomic>

@@ -1,6 +1,6 @@
-// The roof and base-shear force windows of solver.md section 3 on a real 95 % run: probes.csv's per-interval
-// peak and impulse against the force of every time step, read by the test from the progress callback.
-// Validation budget: the study's box at dx 0.2 m for 0.3 s, about 30 s on one core.
+// The roof and base-shear force windows of docs/solver.md section 3 on a real 95 % run: probes.csv's
+// per-interval peak and impulse against the force of every time step, read by the test from the progress
+// callback. Validation budget: the study's box at dx 0.2 m for 0.3 s, about 30 s on one core.
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -1,7 +1,7 @@
-// solver.md section 6, test 4: free decay of a small first-mode tilt; the period of the wall elevation within
-// 2 % of the linear period (analytic.md 2.2: omega1^2 = g k tanh(k D), k = pi/L) in 2D at L/dx = 60, and
-// within 3 % in 3D (coarse). The damping ratio from the logarithmic decrement is printed (solver.md 1 asks
-// the harness to measure it at each resolution).
+// docs/solver.md section 6, test 4: free decay of a small first-mode tilt; the period of the wall elevation
+// within 2 % of the linear period (docs/analytic.md 2.2: omega1^2 = g k tanh(k D), k = pi/L) in 2D at L/dx =
+// 60, and within 3 % in 3D (coarse). The damping ratio from the logarithmic decrement is printed
+// (docs/solver.md 1 asks the harness to measure it at each resolution).
 //
 // Case (registered): 2D L = 0.6 m, D = 0.2 m (D/L = 0.33), dx = 0.01 m (L/dx = 60), the paper's formulation
 // (alpha = 0.1), 3 s = 3 periods; about 95 s single-threaded Release. Stated choices, each measured:

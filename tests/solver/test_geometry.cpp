@@ -1,4 +1,4 @@
-// Geometry (solver.md section 2) and configuration validation.
+// Geometry (docs/solver.md section 2) and configuration validation.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,7 +10,7 @@
 using namespace slosh::solver;
 
 TEST_CASE("geometry: the paper's four tanks at dx = 0.05 m, counts within a few percent of the paper") {
-  // paper.md: 139 240 / 198 417 (rectangular 67 / 95 %), 151 280 / 215 574 (circular 67 / 95 %).
+  // docs/study.md §6: 139 240 / 198 417 (rectangular 67 / 95 %), 151 280 / 215 574 (circular 67 / 95 %).
   struct Row {
     const char* tank;
     double fill, paper;
@@ -27,7 +27,7 @@ TEST_CASE("geometry: the paper's four tanks at dx = 0.05 m, counts within a few 
     const double diff = (static_cast<double>(n.fluid) - r.paper) / r.paper;
     std::printf("%-22s fill %.2f m: liquid %zu (paper %.0f, %+.2f %%), boundary %zu\n", r.tank, r.fill,
                 n.fluid, r.paper, 100 * diff, n.boundary);
-    // solver.md section 2: "this placement gives counts within a few percent" -> 5 %.
+    // docs/solver.md section 2: "this placement gives counts within a few percent" -> 5 %.
     CHECK(std::abs(diff) < 0.05);
     // Liquid volume N dx^3 equals the inner volume below the fill within one layer of particles.
     const double vol = n.fluid * std::pow(c.dx, 3), inner = c.tank.base_area() * c.fill;

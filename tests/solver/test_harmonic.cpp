@@ -1,8 +1,9 @@
-// solver.md section 6, test 5: small-amplitude harmonic base motion away from resonance; the wall elevation
-// against the linear modal solution (analytic.md 2.2: eta(x) = sum_n c_n sin(k_n x) omega_n^2 D_n / g, modes
-// n = 1, 3, ..., 39, each D_n'' + omega_n^2 D_n = -a_g(t), undamped, from rest): correlation >= 0.95 and peak
-// within 10 % over the first 10 s. The modal solution is integrated here (RK4, 1 ms), independently of the
-// solver, and evaluated on the probe line where the solver measures eta (2h inside the wall, below).
+// docs/solver.md section 6, test 5: small-amplitude harmonic base motion away from resonance; the wall
+// elevation against the linear modal solution (docs/analytic.md 2.2: eta(x) = sum_n c_n sin(k_n x) omega_n^2
+// D_n / g, modes n = 1, 3, ..., 39, each D_n'' + omega_n^2 D_n = -a_g(t), undamped, from rest): correlation
+// >= 0.95 and peak within 10 % over the first 10 s. The modal solution is integrated here (RK4, 1 ms),
+// independently of the solver, and evaluated on the probe line where the solver measures eta (2h inside the
+// wall, below).
 //
 // Case: 2D L = 0.6 m, D = 0.4 m (the paper's D/L = 0.67), dx = 0.02 m (L/dx = 30, for the budget: about 90 s
 // single-threaded Release), forcing at half the first natural frequency, a0 = 0.03 g (wall amplitude about
@@ -21,7 +22,8 @@
 //    boundaries the liquid column next to a wall is nearly pinned and a line at h reads 25-40 % low
 //    (ramped case, alpha = 0.01 + delta: 0.973 / -34 % at h, 0.998 / -9 % at 2h). The modal solution is
 //    evaluated on the same line.
-// 3. delta-SPH (delta = 0.1) with alpha = 0.01 instead of the paper's alpha = 0.1 (solver.md 1 allows it for
+// 3. delta-SPH (delta = 0.1) with alpha = 0.01 instead of the paper's alpha = 0.1 (docs/solver.md 1 allows it
+// for
 //    coarse runs): at L/dx = 30 the paper's alpha gives a Stokes layer of about 8 cm on each wall (nu =
 //    alpha h c0 / 8) and reads 0.970 / -15 % at 2h.
 #include <doctest/doctest.h>
@@ -44,7 +46,7 @@ double ramped(double t, double a0, double Om, double Tr) {
   return r * a0 * std::sin(Om * t);
 }
 
-/// Linear modal wall elevation at x (analytic.md 2.2) for the sampled a_g, at the sample times.
+/// Linear modal wall elevation at x (docs/analytic.md 2.2) for the sampled a_g, at the sample times.
 std::vector<double> modal_eta(const slosh::TimeSeries& ag, double x, double L, double D, double g) {
   std::vector<double> eta(ag.size(), 0.0);
   for (int n = 1; n < 40; n += 2) {
@@ -111,7 +113,7 @@ TEST_CASE("harmonic: 2D wall elevation vs the linear modal solution, 10 s, off r
       "%%)\n",
       s.particles.fluid, L / c.dx, static_cast<unsigned long long>(s.steps), Om / (2 * kPi), w1 / (2 * kPi),
       Tr, corr, pk_sph, pk_lin, 100 * (pk_sph / pk_lin - 1));
-  CHECK(corr >= 0.95);                           // solver.md 6.5
-  CHECK(std::abs(pk_sph / pk_lin - 1) <= 0.10);  // solver.md 6.5
+  CHECK(corr >= 0.95);                           // docs/solver.md 6.5
+  CHECK(std::abs(pk_sph / pk_lin - 1) <= 0.10);  // docs/solver.md 6.5
   std::filesystem::remove_all(c.out_dir);
 }

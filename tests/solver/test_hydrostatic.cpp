@@ -1,8 +1,8 @@
-// solver.md section 6, test 3: a tank at rest, 2D and 3D, for 2 s: bottom pressure within 2 % of rho0 g D, no
-// particle moves more than 0.1 dx, none leaves, mass exact.
-// Resolution: coarse (2D L/dx = 20, 3D 10 x 6 particles in plan) so that both runs take seconds; the spec's
-// tolerances are unchanged. The bottom pressure is the liquid's vertical force on the bottom boundary
-// particles (the momentum-consistent probe of section 3) divided by the plan area.
+// docs/solver.md section 6, test 3: a tank at rest, 2D and 3D, for 2 s: bottom pressure within 2 % of rho0 g
+// D, no particle moves more than 0.1 dx, none leaves, mass exact. Resolution: coarse (2D L/dx = 20, 3D 10 x 6
+// particles in plan) so that both runs take seconds; the spec's tolerances are unchanged. The bottom pressure
+// is the liquid's vertical force on the bottom boundary particles (the momentum-consistent probe of section
+// 3) divided by the plan area.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -26,7 +26,7 @@ void check_at_rest(SimulationConfig c, double plan_area, const char* name) {
   const auto health = slosh::pipeline::analysis::read_health(s.health_csv);
   const auto probes = slosh::pipeline::analysis::read_probes(s.probes_csv);
   REQUIRE(health.t.size() > 10);
-  const double depth = c.fill;  // placed exactly (solver.md section 2)
+  const double depth = c.fill;  // placed exactly (docs/solver.md section 2)
   const double dz = c.fill / std::round(c.fill / c.dx);
   const double p_expected = c.rho0 * c.gravity * depth;
   const double p_bottom =
@@ -42,8 +42,8 @@ void check_at_rest(SimulationConfig c, double plan_area, const char* name) {
       "(%+.2f %%); max displacement %.4f dx; outside %g; mass deviation %g kg\n",
       name, s.particles.fluid, static_cast<unsigned long long>(s.steps), p_bottom, p_expected,
       100 * (p_bottom / p_expected - 1), max_disp / c.dx, outside, mass_dev);
-  CHECK(std::abs(p_bottom / p_expected - 1) < 0.02);  // solver.md 6.3: 2 %
-  CHECK(max_disp < 0.1 * c.dx);                       // solver.md 6.3: 0.1 dx
+  CHECK(std::abs(p_bottom / p_expected - 1) < 0.02);  // docs/solver.md 6.3: 2 %
+  CHECK(max_disp < 0.1 * c.dx);                       // docs/solver.md 6.3: 0.1 dx
   CHECK(outside == 0);
   CHECK(mass_dev == 0.0);
   CHECK(mass0 == doctest::Approx(c.rho0 * std::pow(c.dx, c.dim - 1) * dz * s.particles.fluid).epsilon(1e-12));
@@ -61,7 +61,8 @@ TEST_CASE("hydrostatic: 2D tank at rest for 2 s") {
 }
 
 TEST_CASE("hydrostatic: 2D tank at rest, depth not a whole number of layers") {
-  // 0.475 m at dx 0.05 m: 10 layers of 0.0475 m (the exact depth of solver.md section 2), 0.125 m freeboard.
+  // 0.475 m at dx 0.05 m: 10 layers of 0.0475 m (the exact depth of docs/solver.md section 2), 0.125 m
+  // freeboard.
   SimulationConfig c;
   c.dim = 2;
   c.tank = slosh::Tank::parse("box:L=1,B=1,H=0.6");
@@ -70,7 +71,7 @@ TEST_CASE("hydrostatic: 2D tank at rest, depth not a whole number of layers") {
   check_at_rest(c, 1.0, "2D-partial");
 }
 
-// 3D with the Wendland C2 kernel (solver.md option): 0.048 dx, bottom pressure +0.08 % (measured). The
+// 3D with the Wendland C2 kernel (docs/solver.md option): 0.048 dx, bottom pressure +0.08 % (measured). The
 // paper's cubic spline at coefh 0.92 (h = 1.59 dx, ~136 neighbours) is pairing-unstable in 3D (Dehnen & Aly
 // 2012): at rest a spurious flow grows from the lattice (0.114 dx here after 2 s; in a 1.1 m box at dx 0.05 m
 // 0.37 dx, saturating at 6 cm/s). That case is known failing: skipped (ctest: Skipped); `--no-skip` runs it.

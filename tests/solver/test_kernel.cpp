@@ -1,4 +1,4 @@
-// solver.md section 6, test 1: kernel normalisation on a lattice, zero gradient sum, compact support.
+// docs/solver.md section 6, test 1: kernel normalisation on a lattice, zero gradient sum, compact support.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -36,7 +36,7 @@ void check_kernel(KernelKind kind, const char* name, double coefh = 0.92) {
   lattice_sums<D>(k, dx, 0.0, norm, g);
   std::printf("kernel %s %dD coefh %.2f: lattice sum dx^D W = %.5f (on a lattice point), gradient sum %.2e\n",
               name, D, coefh, norm, std::abs(g[0]) + std::abs(g[1]) + std::abs(g[2]));
-  // solver.md section 6.1: normalisation within 1 % in the interior.
+  // docs/solver.md section 6.1: normalisation within 1 % in the interior.
   CHECK(std::abs(norm - 1.0) < 0.01);
   // A full, symmetric neighbourhood: the gradient sum vanishes up to round-off (relative to one term's size).
   const double scale = std::abs(k.f(h)) * h * std::pow(dx, D);

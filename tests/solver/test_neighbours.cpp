@@ -1,4 +1,4 @@
-// solver.md section 6, test 2: the cell-list neighbour search equals brute force on random particles.
+// docs/solver.md section 6, test 2: the cell-list neighbour search equals brute force on random particles.
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The requested still-water depth exactly (solver.md section 2), the probe lines of section 3, the force
+// The requested still-water depth exactly (docs/solver.md section 2), the probe lines of section 3, the force
 // windows (peak and impulse over every time step) and the configuration's JSON description.
 #include <doctest/doctest.h>
 

@@ -1,8 +1,8 @@
 // The single-precision pair arithmetic (the default) checked against double precision on the probes.
 // A 2D box under harmonic base motion for 1 s; the wall elevations and the base shear and moment of the two
 // runs must agree to 1e-4 of their peaks. Where the tolerance comes from: it is 100 times tighter than the
-// tightest accuracy the solver's verification asks of these probes (the 1-2 % of solver.md section 6), so the
-// float path cannot move any verified number; the observed difference is about 1e-7 (float rounding).
+// tightest accuracy the solver's verification asks of these probes (the 1-2 % of docs/solver.md section 6),
+// so the float path cannot move any verified number; the observed difference is about 1e-7 (float rounding).
 #include <doctest/doctest.h>
 
 #include <algorithm>

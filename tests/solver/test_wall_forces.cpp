@@ -1,7 +1,7 @@
-// The forces on the walls are the reaction to the momentum equation (solver.md section 3): the force the rate
-// loop sums on the boundary particles, and the probe's, equal minus the liquid's momentum rate from its wall
-// pairs. The liquid-liquid pair terms cancel in the sum of m_a dv_a/dt (they are antisymmetric), so
-// sum m_a a_a = M (body force) - F_walls.
+// The forces on the walls are the reaction to the momentum equation (docs/solver.md section 3): the force the
+// rate loop sums on the boundary particles, and the probe's, equal minus the liquid's momentum rate from its
+// wall pairs. The liquid-liquid pair terms cancel in the sum of m_a dv_a/dt (they are antisymmetric), so sum
+// m_a a_a = M (body force) - F_walls.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -67,7 +67,7 @@ std::map<std::string, std::map<double, PeerRef>> peer_reference() {
 
 }  // namespace
 
-// F1: PEER NGA-West2 web tool. Tolerance rtol 2e-4 (spectra.md table F1): the reference prints 5
+// F1: PEER NGA-West2 web tool. Tolerance rtol 2e-4 (docs/spectra.md table F1): the reference prints 5
 // significant digits (rounding <= 5e-5 relative), and NJ + linear sub-steps is PEER's own algorithm.
 TEST_CASE("F1 PEER NGA-West2 RSN8883/RSN8884: H1, H2 at 5 %, RotD50 at 2 % and 5 %") {
   const std::map<std::string, std::pair<std::string, std::string>> files = {
@@ -112,7 +112,7 @@ double boore_period(const std::string& printed) {
   return std::abs(std::round(1e4 / f) / 1e4 - t) < 1e-12 ? 1.0 / f : t;
 }
 
-// F2: Boore TSPP smc2psa on the A-CAT SMC pair, no short-period interpolation. rtol 1e-3 (spectra.md F2;
+// F2: Boore TSPP smc2psa on the A-CAT SMC pair, no short-period interpolation. rtol 1e-3 (docs/spectra.md F2;
 // the reference prints 7 digits; the remaining gap is Boore's single-precision Fortran).
 TEST_CASE("F2 Boore smc2psa A-CAT090/180: PSA, SA, RotD50 at 5 %, short-period none") {
   const auto r1 = sp::read_record(require_shared("spectra-reference/pyrotd/A-CAT090.AT2.smc"));
@@ -197,7 +197,7 @@ TEST_CASE("F8 PRISM zero-order-hold coefficients, 200 sps, 5 %") {
   CHECK(worst_82 > 1e-6);  // documents the table's defect; if a fixed table is shipped, include the row
 }
 
-// spectra.md §1.5: the zero-padded FFT method agrees with NJ within 0.4 % at 0.5 % damping (checked on
+// docs/spectra.md §1.5: the zero-padded FFT method agrees with NJ within 0.4 % at 0.5 % damping (checked on
 // RSN8883); the acceptance tolerance is 0.5 %. Periods >= 0.25 s = 50 dt, where linear (NJ) and
 // band-limited (FFT) interpolation of the 200 sps record see the same input (sinc^2(f dt) > 0.999).
 TEST_CASE("FFT method vs NJ at 0.5 % damping within 0.5 % (RSN8883 H1)") {

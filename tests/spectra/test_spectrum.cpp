@@ -136,7 +136,8 @@ TEST_CASE("FFT method agrees with NJ on a band-limited record at 0.5 % damping")
   double worst = 0;
   for (std::size_t i = 0; i < nj.size(); ++i) worst = std::max(worst, std::abs(ff[i].sd / nj[i].sd - 1));
   // Inputs <= 4.1 Hz at 100 sps: linear vs band-limited interpolation differ by < 1 - sinc^2(0.041) = 0.6 %
-  // at 4.1 Hz and far less where the oscillators respond; the zero pad leaves 1 % of the tail (spectra.md 0.4
+  // at 4.1 Hz and far less where the oscillators respond; the zero pad leaves 1 % of the tail
+  // (docs/spectra.md 0.4
   // %).
   std::printf("FFT vs NJ (band-limited record): worst SD rel diff %.3e\n", worst);
   CHECK(worst < 5e-3);

@@ -74,13 +74,13 @@ TEST_CASE("case status: a case that judges nothing, or has an error, is not a pa
 }
 
 TEST_CASE("row formatting shows status, numbers, tolerance and source") {
-  v::Row r = v::rel_row("free-decay period", 1.998, 1.9903, 0.02, "s", "analytic.md §2.2");
+  v::Row r = v::rel_row("free-decay period", 1.998, 1.9903, 0.02, "s", "docs/analytic.md §2.2");
   const std::string line = v::format_row(r);
   CHECK(line.find("PASS") != std::string::npos);
   CHECK(line.find("1.998 s") != std::string::npos);
   CHECK(line.find("1.9903") != std::string::npos);
   CHECK(line.find("rel 0.02") != std::string::npos);
-  CHECK(line.find("analytic.md §2.2") != std::string::npos);
+  CHECK(line.find("docs/analytic.md §2.2") != std::string::npos);
   r.measured = v::kNaN;
   r.status = v::judge(r);
   CHECK(v::format_row(r).find("FAIL") != std::string::npos);

@@ -1,6 +1,6 @@
 // Built-in presets. Each is a list of overrides applied on top of the study file (then a study file's own
 // [presets.NAME] table, then --set). The numbers behind `quick` were measured on the 2-core development
-// machine; see the report's "Presets" section and the issue note for the measurements.
+// machine; the measurements are in the preset texts below and the report's "Presets" section.
 #include "slosh/pipeline/study.hpp"
 
 namespace slosh::pipeline {
@@ -10,7 +10,8 @@ std::vector<Preset> builtin_presets() {
       {"quick",
        "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH (dx = 0.2 m, L/dx = 15) over "
        "a 10 s strong-motion window, with delta-SPH 0.1 and alpha = 0.01 instead of the paper's alpha = 0.1 "
-       "(declared deviation, solver.md 1: at this dx the paper's settings let the 95 % cylinder jam against "
+       "(declared deviation, docs/solver.md 1: at this dx the paper's settings let the 95 % cylinder jam "
+       "against "
        "the roof, roof force 6.6 MN, and leak through the bottom at t = 8.5-8.9 s under all three motions "
        "tried; with delta-SPH the same Kobe case completes, roof force 0.66 MN)",
        {{"solver.dim", "3"},

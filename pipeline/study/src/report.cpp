@@ -121,7 +121,7 @@ void preset_section(std::ostream& o, const Context& c, const Study& st, const st
 }
 
 /// Where the wall elevation is read, the freeboard each case actually has, and the roof impact as peak and
-/// impulse; cases the resolution cannot resolve are named (solver.md section 3).
+/// impulse; cases the resolution cannot resolve are named (docs/solver.md section 3).
 void measurement_section(std::ostream& o, const Context& c, const Study& st) {
   const double h =
       st.solver.config.coefh * std::sqrt(static_cast<double>(st.solver.config.dim)) * st.solver.config.dx;
@@ -208,9 +208,10 @@ const char* kHow =
     "<li><b>Spectra</b>: Nigam-Jennings piecewise-exact SDOF response at the study damping; "
     "OUT/spectra/NAME.csv.</li>"
     "<li><b>Table 2</b>: first sloshing mode of exact linear potential flow, w^2 = g k tanh(k H) "
-    "(analytic.md 2); "
+    "(docs/analytic.md 2); "
     "SPH periods (when run) from the mean upward zero-crossing interval of a free decay.</li>"
-    "<li><b>SPH</b>: WCSPH (solver.md) over the strong-motion window, from rest, tank frame; the still-water "
+    "<li><b>SPH</b>: WCSPH (docs/solver.md) over the strong-motion window, from rest, tank frame; the "
+    "still-water "
     "depth is the requested one exactly (the liquid layers are D / round(D/dx) apart); wall elevation on "
     "vertical probe lines 2h and 3h inside the walls (solver.probe_inset_h, y = 0), extrapolated to the "
     "wall as eta_w + c s^2.</li>"
@@ -221,7 +222,8 @@ const char* kHow =
     "<li><b>Table 3</b>: maximum over both walls of the SPH elevation above the still level, extrapolated to "
     "the wall; roof force = max upward force of the liquid on the roof particles over every time step "
     "(momentum-consistent pair forces); cells the resolution cannot resolve are flagged (!).</li>"
-    "<li>The paper's values (paper.md) are printed beside ours; nothing is tuned to match them.</li></ul>\n";
+    "<li>The paper's values (docs/study.md §6) are printed beside ours; nothing is tuned to match "
+    "them.</li></ul>\n";
 
 }  // namespace
 

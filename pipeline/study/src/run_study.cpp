@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 // Measured SPH speed used for the ETA printed before a run: particle-steps per second per thread of the
 // predictor-corrector step (2 rate evaluations) on the 2-core development machine, from `slosh study
-// --preset quick` runs (see the issue note). The ETA scales it by the threads a case gets.
+// --preset quick` runs (below). The ETA scales it by the threads a case gets.
 // Measured 2026-12-13 (single-precision pair loop, AVX-512) with `slosh simulate --threads 1`, 3 m box at
 // 95 % fill: 1.0e6 at dx = 0.15 m (13 424 particles), 1.0e6 at dx = 0.17 m, 0.98e6 at dx = 0.2 m; bench/sph
 // gives 0.9e6 at dx = 0.05 m.

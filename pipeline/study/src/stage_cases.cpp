@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Where the study reads the wall elevation (solver.md section 3): two lines 2h and 3h inside the walls
+/// Where the study reads the wall elevation (docs/solver.md section 3): two lines 2h and 3h inside the walls
 /// (probe_inset_h h and one h further in) and the wall itself, x measured from the tank centre, m.
 struct ProbeLines {
   double h = 0, inner = 0, outer = 0, wall = 0;
@@ -113,7 +113,7 @@ json run_analytic(Context& c, const Study& st, const StudyCase& k) {
   opt.modes = st.analytic.modes;
   opt.damping = st.analytic.damping;
   const ProbeLines pl = probe_lines(tk, st.solver);
-  // At the same x as each SPH reading (solver.md section 3): the two lines, and the wall.
+  // At the same x as each SPH reading (docs/solver.md section 3): the two lines, and the wall.
   const auto pos = analytic::wall_elevation(tk, k.fill, ag, opt, pl.inner, 0.0);
   const auto neg = analytic::wall_elevation(tk, k.fill, ag, opt, -pl.inner, 0.0);
   const auto pos2 = analytic::wall_elevation(tk, k.fill, ag, opt, pl.outer, 0.0);
@@ -243,8 +243,8 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
     flags.push_back({{"cell", "roof"}, {"why", why}});
   if (sph_wall_max < 0.5 * st.solver.config.dx)
     flags.push_back({{"cell", "amplitude"},
-                     {"why", fmt::format("not resolved at dx = {} m: amplitude {:.3f} m < dx/2", st.solver.config.dx,
-                                         sph_wall_max)}});
+                     {"why", fmt::format("not resolved at dx = {} m: amplitude {:.3f} m < dx/2",
+                                         st.solver.config.dx, sph_wall_max)}});
   return {{"corr_pos", analysis::finite_or_null(r_pos)},
           {"corr_neg", analysis::finite_or_null(r_neg)},
           {"samples", t.size()},
@@ -387,7 +387,7 @@ json sph_plan(const Study& st) {
   for (const auto& k : study_cases(st)) {
     auto cfg = base_config(st.tank(k.tank).tank, k.fill, st.solver);
     const auto n = solver::count_particles(cfg);
-    // Time step estimate: dt ~ CFL h / c0 (solver.md section 1; the force limit rarely binds at rest).
+    // Time step estimate: dt ~ CFL h / c0 (docs/solver.md section 1; the force limit rarely binds at rest).
     const double dt = cfg.cfl * cfg.smoothing_length() / cfg.sound_speed();
     out.push_back(
         {{"case", k.id()},

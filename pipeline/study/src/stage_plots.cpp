@@ -1,4 +1,4 @@
-// Stages plot/*: a gnuplot PNG for every figure of design README section 2 (Fig. 10 is the VTK output).
+// Stages plot/*: a gnuplot PNG for every figure of docs/study.md section 2 (Fig. 10 is the VTK output).
 // Plots run after failures: a failed case leaves an empty panel whose title says so.
 #include <cmath>
 

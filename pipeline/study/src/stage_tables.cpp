@@ -124,7 +124,8 @@ json table1(Context& c, const Study& st) {
 
 json table2(Context& c, const Study& st, const std::vector<std::string>& fd_ids) {
   std::ostringstream md, csv;
-  md << "# Table 2 - fundamental sloshing period (s)\n\nAnalytic: exact linear potential flow (analytic.md "
+  md << "# Table 2 - fundamental sloshing period (s)\n\nAnalytic: exact linear potential flow "
+        "(docs/analytic.md "
         "section 2).";
   if (!fd_ids.empty())
     md << " SPH: free decay of a first-mode tilt (zero-crossing fit of the antisymmetric wall elevation "

@@ -61,7 +61,7 @@ std::string resolution_limit(double freeboard, double h, double dx);
 void preflight_motions(const StageEnv& env);
 void preflight_sph(const Study& st);
 
-/// The paper's published values (paper.md), keyed "rect/northridge" etc. NaN where none.
+/// The paper's published values (docs/study.md §6), keyed "rect/northridge" etc. NaN where none.
 double paper_table1(const std::string& tank_label, const std::string& motion);
 double paper_table2(const std::string& tank_label, const std::string& pct);
 struct PaperT3 {

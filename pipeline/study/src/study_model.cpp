@@ -16,7 +16,7 @@ using json = nlohmann::json;
 void SynthRecipe::validate(const std::string& w) const {
   if (!(magnitude >= 3.0 && magnitude <= 8.5)) throw InputError(w + ".magnitude: must be in [3, 8.5]");
   if (!(distance_km > 0.0 && distance_km <= 70.0))
-    throw InputError(w + ".distance_km: must be in (0, 70] km (G(R) = 1/R holds to 70 km, spectra.md)");
+    throw InputError(w + ".distance_km: must be in (0, 70] km (G(R) = 1/R holds to 70 km, docs/spectra.md)");
   if (!(stress_drop_bar > 0.0)) throw InputError(w + ".stress_drop_bar: must be positive");
   if (!(kappa_s >= 0.0 && kappa_s < 1.0)) throw InputError(w + ".kappa_s: must be in [0, 1) s");
   if (!(dt > 0.0 && dt <= 0.05)) throw InputError(w + ".dt: must be in (0, 0.05] s");

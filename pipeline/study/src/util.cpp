@@ -33,7 +33,7 @@ int motion_index(const std::string& m) {
 }
 }  // namespace
 
-// paper.md Table 1 (correlation, 67 %).
+// docs/study.md §6 Table 1 (correlation, 67 %).
 double paper_table1(const std::string& tank, const std::string& motion) {
   const double rect[] = {0.7517, 0.8232, 0.8118, 0.8199};
   const double circ[] = {0.3919, 0.5674, 0.6144, 0.6577};
@@ -44,7 +44,7 @@ double paper_table1(const std::string& tank, const std::string& motion) {
   return kNaN;
 }
 
-// paper.md Table 2 (fundamental sloshing period, s).
+// docs/study.md §6 Table 2 (fundamental sloshing period, s).
 double paper_table2(const std::string& tank, const std::string& pct) {
   const std::vector<std::string> pcts = {"33", "67", "85", "95"};
   const double rect[] = {2.218, 1.997, 1.978, 1.974};
@@ -54,7 +54,7 @@ double paper_table2(const std::string& tank, const std::string& pct) {
   return kNaN;
 }
 
-// paper.md Table 3 (max wall amplitude m, max roof force kN).
+// docs/study.md §6 Table 3 (max wall amplitude m, max roof force kN).
 PaperT3 paper_table3(const std::string& tank, const std::string& pct, const std::string& motion) {
   const int i = motion_index(motion);
   if (i < 0 || (pct != "67" && pct != "95") || !(is_rect(tank) || is_circ(tank))) return {};
@@ -90,7 +90,7 @@ std::string resolution_notes(const Study& s) {
         "crests; "
         "wave amplitudes below about dx/2 = {:.3f} m. Numerical damping grows with dx (artificial viscosity "
         "acts like "
-        "nu ~ alpha h c0 / 10, solver.md section 1): expect lower SPH peaks and a faster decay than the "
+        "nu ~ alpha h c0 / 10, docs/solver.md section 1): expect lower SPH peaks and a faster decay than the "
         "analytic "
         "model (0.5 % damping).",
         2 * h, freeboard / sc.dx, sc.dx / 2);

@@ -1,6 +1,7 @@
 // Verification cases of the analytic model: the paper's Table 2 periods, the closed-form harmonic response of
-// analytic.md §2.1, mass and wall-coefficient sums and the quasi-static limit. Expected values are computed
-// here from the formulas (own mode frequencies, own J1' zeros with std::cyl_bessel_j), not by analytic/.
+// docs/analytic.md §2.1, mass and wall-coefficient sums and the quasi-static limit. Expected values are
+// computed here from the formulas (own mode frequencies, own J1' zeros with std::cyl_bessel_j), not by
+// analytic/.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -23,7 +24,7 @@ plot::Series series(std::string label, std::vector<double> x, std::vector<double
 const Tank kBox = Tank::parse("box:L=3,B=3,H=3");
 const Tank kCyl = Tank::parse("cylinder:R=1.744,H=3");
 
-// paper.md Table 2 and analytic.md §1 (fills 33/67/85/95 % of 3 m).
+// docs/study.md §6 Table 2 and docs/analytic.md §1 (fills 33/67/85/95 % of 3 m).
 constexpr double kFills[4] = {1.00, 2.00, 2.55, 2.85};
 constexpr double kPaperRect[4] = {2.218, 1.997, 1.978, 1.974};
 constexpr double kPaperCirc[4] = {2.205, 1.981, 1.961, 1.957};
@@ -37,20 +38,22 @@ CaseOutput run_table2(const CaseEnv&) {
     const double tr = an::sloshing_modes(kBox, kFills[i], 1)[0].period;
     const double tc = an::sloshing_modes(kCyl, kFills[i], 1)[0].period;
     const int pct = static_cast<int>(std::lround(100 * kFills[i] / 3.0));
-    // Circular: to the printed digits (half a unit of the 3rd decimal), analytic.md §1 with R = 1.744 m.
-    out.rows.push_back(abs_row(fmt::format("circular R = 1.744 m, fill {} m ({} %): T1", kFills[i], pct), tc,
-                               kPaperCirc[i], 5e-4, "s",
-                               "paper.md Table 2 (to the printed digits, R from analytic.md §1)"));
-    // Rectangular: no single L fits (analytic.md §1): L = 3.0 m within 0.5 %.
+    // Circular: to the printed digits (half a unit of the 3rd decimal), docs/analytic.md §1 with R = 1.744 m.
+    out.rows.push_back(
+        abs_row(fmt::format("circular R = 1.744 m, fill {} m ({} %): T1", kFills[i], pct), tc, kPaperCirc[i],
+                5e-4, "s", "docs/study.md §6 Table 2 (to the printed digits, R from docs/analytic.md §1)"));
+    // Rectangular: no single L fits (docs/analytic.md §1): L = 3.0 m within 0.5 %.
     Row r =
         rel_row(fmt::format("rectangular L = 3.0 m, fill {} m ({} %): T1", kFills[i], pct), tr, kPaperRect[i],
-                5e-3, "s", "paper.md Table 2 (rtol 0.5 %: no single L fits, analytic.md §1)");
-    r.note = "the paper's L is unknown; analytic.md §1 finds L = 3.0 m 0.3-0.5 % short at the deep fills";
+                5e-3, "s", "docs/study.md §6 Table 2 (rtol 0.5 %: no single L fits, docs/analytic.md §1)");
+    r.note =
+        "the paper's L is unknown; docs/analytic.md §1 finds L = 3.0 m 0.3-0.5 % short at the deep fills";
     out.rows.push_back(r);
-    out.rows.push_back(abs_row(fmt::format("rectangular fill {} m: T1 vs analytic.md §1 value", kFills[i]),
-                               tr, kDerivedRect[i], 5e-5, "s", "analytic.md §1 (4 printed decimals)"));
-    out.rows.push_back(abs_row(fmt::format("circular fill {} m: T1 vs analytic.md §1 value", kFills[i]), tc,
-                               kDerivedCirc[i], 5e-5, "s", "analytic.md §1 (4 printed decimals)"));
+    out.rows.push_back(
+        abs_row(fmt::format("rectangular fill {} m: T1 vs docs/analytic.md §1 value", kFills[i]), tr,
+                kDerivedRect[i], 5e-5, "s", "docs/analytic.md §1 (4 printed decimals)"));
+    out.rows.push_back(abs_row(fmt::format("circular fill {} m: T1 vs docs/analytic.md §1 value", kFills[i]),
+                               tc, kDerivedCirc[i], 5e-5, "s", "docs/analytic.md §1 (4 printed decimals)"));
     f.push_back(kFills[i]), rect.push_back(tr), circ.push_back(tc);
   }
   auto& p = out.figure.emplace().panels.emplace_back();
@@ -64,8 +67,8 @@ CaseOutput run_table2(const CaseEnv&) {
   return out;
 }
 
-/// Closed-form undamped wall elevation at x = +half extent for a_g = a0 sin(W t) from rest (analytic.md §2.1,
-/// §4 recipe 2), `modes` excited modes, at times t.
+/// Closed-form undamped wall elevation at x = +half extent for a_g = a0 sin(W t) from rest (docs/analytic.md
+/// §2.1, §4 recipe 2), `modes` excited modes, at times t.
 std::vector<double> closed_form_eta(const Tank& tank, double H, double a0, double W, int modes,
                                     const std::vector<double>& t) {
   std::vector<double> eta(t.size(), 0.0);
@@ -98,7 +101,7 @@ CaseOutput run_harmonic(const CaseEnv&) {
   CaseOutput out;
   const double H = 2.0, a0 = 0.1, dt = 0.005, dur = 20.0;
   auto& fig = out.figure.emplace();
-  fig.title = "Modal time history against the closed form (analytic.md §2.1), a0 = 0.1 m/s2, zeta = 0";
+  fig.title = "Modal time history against the closed form (docs/analytic.md §2.1), a0 = 0.1 m/s2, zeta = 0";
   for (const Tank* tank : {&kBox, &kCyl}) {
     const double w1 = an::sloshing_modes(*tank, H, 1)[0].omega;
     for (double ratio : {0.7, 1.0}) {
@@ -120,7 +123,7 @@ CaseOutput run_harmonic(const CaseEnv&) {
       const std::string name = fmt::format("{} H = 2 m, W = {} w1",
                                            tank->is_box() ? "box L = 3 m" : "cylinder R = 1.744 m", ratio);
       Row r = max_row(name + ": max |eta - closed form| / max |eta|, 20 s", err / max_abs(ref), 1e-3, "",
-                      "analytic.md §2.1 closed form (undamped, from rest); bound (W dt)^2/8 = 3e-5");
+                      "docs/analytic.md §2.1 closed form (undamped, from rest); bound (W dt)^2/8 = 3e-5");
       r.note = fmt::format("peak eta {:.4f} m", max_abs(ref));
       out.rows.push_back(r);
       if (ratio == 0.7) {
@@ -135,7 +138,7 @@ CaseOutput run_harmonic(const CaseEnv&) {
   return out;
 }
 
-// Sums: m_i + sum m_cn = m (analytic.md §2.2 "verified numerically to 1e-4"); wall coefficients sum to 1
+// Sums: m_i + sum m_cn = m (docs/analytic.md §2.2 "verified numerically to 1e-4"); wall coefficients sum to 1
 // (the Fourier / Dini series of x, tail bound ~ 4/(pi^2 (2N-1)) for N = 2000 modes: 1e-4, tolerance 2e-4);
 // the quasi-static limit eta(+x wall) = -(L/2) a_g/g (modal.hpp sign: the liquid tilts against a_g).
 CaseOutput run_sums(const CaseEnv&) {
@@ -151,7 +154,7 @@ CaseOutput run_sums(const CaseEnv&) {
       double m = an::impulsive_properties(*tank, H).mass_ratio;
       for (const auto& md : modes) m += md.mass_ratio;
       out.rows.push_back(abs_row(fmt::format("{}, H = {} m: m_i/m + sum of 50 m_cn/m", name, H), m, 1.0, 1e-4,
-                                 "", "analytic.md §2.2/§2.3 mass sum (verified there to 1e-4)"));
+                                 "", "docs/analytic.md §2.2/§2.3 mass sum (verified there to 1e-4)"));
     }
     const auto many = an::sloshing_modes(*tank, 2.0, 2000);
     double s = 0;
@@ -163,7 +166,7 @@ CaseOutput run_sums(const CaseEnv&) {
         n.push_back(static_cast<double>(i + 1)), rem.push_back(1 - s);
     }
     out.rows.push_back(abs_row(name + ": sum of 2000 wall coefficients", s, 1.0, 2e-4, "",
-                               "analytic.md §2.2/§2.3 (series of x sums to 1); tail bound 1e-4"));
+                               "docs/analytic.md §2.2/§2.3 (series of x sums to 1); tail bound 1e-4"));
     p.series.push_back(series(name + " wall coefficients", n, rem, "linespoints"));
     // Quasi-static: a_g ramps to 0.1 m/s^2 over 5 s and holds; zeta = 0.9 damps the modes out by t = 60 s.
     TimeSeries ag;
@@ -174,9 +177,9 @@ CaseOutput run_sums(const CaseEnv&) {
     mo.damping = 0.9;
     const double eta = an::wall_elevation(*tank, 2.0, ag, mo, tank->half_extent_x(), 0.0).back();
     const double expect = -tank->half_extent_x() * 0.1 / kGravity;
-    out.rows.push_back(rel_row(name + ": quasi-static eta(+x wall), a_g = 0.1 m/s2 held", eta, expect, 2e-3,
-                               "m",
-                               "analytic.md §2.2 limit eta = -x a_g/g (200 modes: tail < 1e-3, tol 2e-3)"));
+    out.rows.push_back(
+        rel_row(name + ": quasi-static eta(+x wall), a_g = 0.1 m/s2 held", eta, expect, 2e-3, "m",
+                "docs/analytic.md §2.2 limit eta = -x a_g/g (200 modes: tail < 1e-3, tol 2e-3)"));
   }
   return out;
 }

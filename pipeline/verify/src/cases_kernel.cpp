@@ -1,6 +1,6 @@
-// Kernel case (solver.md §6 test 1) in the harness: the solver's own kernels, at the paper's coefh on the
-// initial lattice, against the continuous identities they must satisfy. A wrong normalisation of W or of its
-// gradient (say sigma off by 10 %) fails here by that much, where the dynamic cases see it only through a
+// Kernel case (docs/solver.md §6 test 1) in the harness: the solver's own kernels, at the paper's coefh on
+// the initial lattice, against the continuous identities they must satisfy. A wrong normalisation of W or of
+// its gradient (say sigma off by 10 %) fails here by that much, where the dynamic cases see it only through a
 // percent or two of period (measured: +10 % on the 2D cubic spline moved the 2D decay period from -1.9 % to
 // -2.7 %).
 #include <array>
@@ -54,12 +54,12 @@ void kernel_rows(solver::KernelKind kind, const char* name, double coefh, CaseOu
   const solver::Kernel<D> k(kind, h);
   const auto s = lattice_sums(k);
   const std::string tag = fmt::format("{} {}D, h = {:.2f} dx", name, D, h);
-  const std::string src = "solver.md §6 test 1 (1 % on the lattice interior)";
+  const std::string src = "docs/solver.md §6 test 1 (1 % on the lattice interior)";
   out.rows.push_back(rel_row(tag + ": sum V W", s.w, 1.0, 0.01, "", src));
   out.rows.push_back(abs_row(tag + ": |sum V grad W| (full neighbourhood)", s.grad, 0.0, 1e-12, "",
-                             "solver.md §6 test 1 (zero gradient sum; round-off bound)"));
-  out.rows.push_back(
-      abs_row(tag + ": W at 2h", k.w(k.support()), 0.0, 0.0, "", "solver.md §6 test 1 (compact support)"));
+                             "docs/solver.md §6 test 1 (zero gradient sum; round-off bound)"));
+  out.rows.push_back(abs_row(tag + ": W at 2h", k.w(k.support()), 0.0, 0.0, "",
+                             "docs/solver.md §6 test 1 (compact support)"));
   const solver::Kernel<D> wide(kind, 3.0);
   out.rows.push_back(rel_row(fmt::format("{} {}D, h = 3 dx: -sum V x^2 F (gradient first moment)", name, D),
                              lattice_sums(wide).moment, 1.0, 0.005, "",

@@ -1,7 +1,7 @@
 // SPH against the analytic model on the real Kobe record (KJMA 000) at low intensity: scaled to PGA 0.05 g so
 // the wave stays linear (peak ~ 0.04 m at the wall of the study's 3 m box at 67 %, against 0.48 m at 0.6 g:
-// solver.md §1). Correlation of the wall elevation >= 0.9 over the first 10 s (issue 7), the analytic model
-// (8 modes, zeta 0.5 %) evaluated at the SPH probe's position.
+// docs/solver.md §1). Correlation of the wall elevation >= 0.9 over the first 10 s (docs/study.md §5), the
+// analytic model (8 modes, zeta 0.5 %) evaluated at the SPH probe's position.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -33,9 +33,9 @@ CaseOutput run_kobe(const CaseEnv& env, const std::string& id, const TimeSeries&
   const auto an_p = interp(ta, an, r.probes.t);
   const auto s = slice(r.probes.t, r.probes.eta_pos, 0.0, 10.0), a = slice(r.probes.t, an_p, 0.0, 10.0);
   CaseOutput out;
-  out.rows.push_back(min_row("correlation of eta(+x wall) with the analytic model, 0-10 s", pearson(s, a),
-                             0.9, "",
-                             "analytic.md §4 recipe 3 (Veletsos, 8 modes, zeta 0.5 %); bound issue 7"));
+  out.rows.push_back(
+      min_row("correlation of eta(+x wall) with the analytic model, 0-10 s", pearson(s, a), 0.9, "",
+              "docs/analytic.md §4 recipe 3 (Veletsos, 8 modes, zeta 0.5 %); bound docs/study.md §5"));
   out.rows.push_back(
       info_row("peak |eta(+x wall)| SPH, 0-10 s (analytic as reference)", max_abs(s), max_abs(a), "m",
                "analytic modal solution at the probe x (reported: numerical damping lowers SPH)"));

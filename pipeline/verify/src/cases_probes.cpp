@@ -1,6 +1,6 @@
-// Where the wall elevation is read (solver.md §3): each reading of the probes (the line 2h inside the wall,
-// the line h further in, and their extrapolation to the wall) against the linear modal solution evaluated at
-// its own x, under small harmonic base motion off resonance, 2D at L/dx = 60.
+// Where the wall elevation is read (docs/solver.md §3): each reading of the probes (the line 2h inside the
+// wall, the line h further in, and their extrapolation to the wall) against the linear modal solution
+// evaluated at its own x, under small harmonic base motion off resonance, 2D at L/dx = 60.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -93,7 +93,8 @@ void sph::probe_reading_rows(const SimRun& r, double t0, double f, bool checked,
     const auto s = slice(p.t, rd.sph, t0, c.duration), a = slice(p.t, an, t0, c.duration);
     const std::string q = "amplitude at the forcing frequency, (eta+ - eta-)/2, " + rd.name;
     const std::string src =
-        "analytic.md §4 recipe 2 (8 modes) at the same x, least-squares harmonic amplitude after the ramp";
+        "docs/analytic.md §4 recipe 2 (8 modes) at the same x, least-squares harmonic amplitude after the "
+        "ramp";
     const double ms = forced_amplitude(ts, s, f), ma = forced_amplitude(ts, a, f);
     rows.push_back(checked
                        ? rel_row(q, ms, ma, 0.03, "m", src + "; bound 3 % at L/dx >= 60 (docs/solver.md §3)")
@@ -111,7 +112,7 @@ void sph::probe_reading_rows(const SimRun& r, double t0, double f, bool checked,
 /// 2D box 0.6 m long, D = 0.2 m (D/L = 1/3, as the 2D free decay), dx = 0.01 m (L/dx = 60): 0.03 g at half
 /// the first-mode frequency, ramped in over 1.5 forcing periods, then 2.5 steady periods compared. Off
 /// resonance the response barely depends on the damping; alpha = 0.01 with delta-SPH 0.1 as the harmonic
-/// case (solver.md §1 allows it for coarse runs).
+/// case (docs/solver.md §1 allows it for coarse runs).
 Case probe_lines_case() {  // full level: at L/dx = 60 the readings are 5-12 % low (see the note below)
   const std::string tank = "box:L=0.6,B=0.6,H=0.4";
   auto cfg = sph::config(tank, 0.2, 2, 0.01, 8.0);

@@ -1,4 +1,4 @@
-// Verification cases of the response spectra: the published fixtures of spectra.md (F1 PEER NGA-West2,
+// Verification cases of the response spectra: the published fixtures of docs/spectra.md (F1 PEER NGA-West2,
 // F2 Boore TSPP, F5 Chopra) at their tolerances, closed forms, and the FFT cross-check at 0.5 %.
 #include <algorithm>
 #include <cmath>
@@ -59,10 +59,10 @@ plot::Series series(std::string label, std::vector<double> x, std::vector<double
   return plot::Series{std::move(label), std::move(x), std::move(y), std::move(style)};
 }
 
-// F1: PEER NGA-West2 web tool spectra of RSN8883/RSN8884 (pyrotd's test data). rtol 2e-4: spectra.md
+// F1: PEER NGA-West2 web tool spectra of RSN8883/RSN8884 (pyrotd's test data). rtol 2e-4: docs/spectra.md
 // table F1 (the tool prints 5 significant digits; NJ + linear sub-steps is PEER's own algorithm).
 CaseOutput run_f1(const CaseEnv& env) {
-  const std::string src = "PEER NGA-West2 via pyrotd fixture F1 (spectra.md table; rtol 2e-4)";
+  const std::string src = "PEER NGA-West2 via pyrotd fixture F1 (docs/spectra.md table; rtol 2e-4)";
   const std::map<std::string, std::pair<std::string, std::string>> files = {
       {"8883", {"RSN8883_14383980_13849360.AT2", "RSN8883_14383980_13849090.AT2"}},
       {"8884", {"RSN8884_14383980_13873360.AT2", "RSN8884_14383980_13873090.AT2"}}};
@@ -117,9 +117,9 @@ double boore_period(const std::string& printed) {
 }
 
 // F2: Boore's TSPP smc2psa_rot_gmrot on the A-CAT SMC pair, no short-period interpolation. rtol 1e-3:
-// spectra.md table F2 (7 printed digits; the remainder is the single-precision Fortran).
+// docs/spectra.md table F2 (7 printed digits; the remainder is the single-precision Fortran).
 CaseOutput run_f2(const CaseEnv& env) {
-  const std::string src = "Boore TSPP smc2psa via pyrotd fixture F2 (spectra.md table; rtol 1e-3)";
+  const std::string src = "Boore TSPP smc2psa via pyrotd fixture F2 (docs/spectra.md table; rtol 1e-3)";
   const auto r1 = sp::read_record(env.shared("spectra-reference/pyrotd/A-CAT090.AT2.smc"));
   const auto r2 = sp::read_record(env.shared("spectra-reference/pyrotd/A-CAT180.AT2.smc"));
   const auto rows = csv_rows(env.shared("spectra-reference/derived/smc2psa_A-CAT090_A-CAT180_damp0.05.csv"));
@@ -157,7 +157,7 @@ CaseOutput run_f2(const CaseEnv& env) {
 }
 
 // F5: Chopra, Dynamics of Structures §6.4: peak deformation of El Centro N-S; published to 0.01 in,
-// tolerance 0.02 in (spectra.md table F5), g = 386 in/s^2.
+// tolerance 0.02 in (docs/spectra.md table F5), g = 386 in/s^2.
 CaseOutput run_f5(const CaseEnv& env) {
   const auto rec = sp::read_record(env.shared("records/elcentro_1940_NS_1559pts.AT2"));
   CaseOutput out;
@@ -188,7 +188,7 @@ TimeSeries harmonic(double a0, double omega, double dt, double duration) {
   return ts;
 }
 
-// Closed forms of the SDOF (spectra.md §1.1; Chopra §3.2, §4.3): resonance amplitude 1/(2 zeta) at the
+// Closed forms of the SDOF (docs/spectra.md §1.1; Chopra §3.2, §4.3): resonance amplitude 1/(2 zeta) at the
 // study's 0.5 %, step load 2/w^2, PSA(T -> 0) -> PGA.
 CaseOutput run_closed_forms(const CaseEnv&) {
   CaseOutput out;
@@ -202,7 +202,7 @@ CaseOutput run_closed_forms(const CaseEnv&) {
     const auto s = sp::response_spectrum(harmonic(1.0, w, dt, 1000.0), o)[0];
     out.rows.push_back(rel_row("resonant harmonic, T = 2 s, zeta = 0.5 %: SD w^2 / a0", s.sd * w * w,
                                1 / (2 * zeta), 1e-3, "",
-                               "closed form 1/(2 zeta), Chopra §3.2 (spectra.md §1.1 definitions)"));
+                               "closed form 1/(2 zeta), Chopra §3.2 (docs/spectra.md §1.1 definitions)"));
   }
   // Step a_g = 1 m/s^2 from t = 0, zeta = 0: u = (1 - cos wt)/w^2, SD = 2/w^2; T = 1 s puts the peak on a
   // sample (t = 0.5 s), and NJ is exact for a constant input: tolerance 1e-9 (rounding).
@@ -228,7 +228,7 @@ CaseOutput run_closed_forms(const CaseEnv&) {
     o.dampings = {0.05};
     const auto s = sp::response_spectrum(harmonic(1.0, 2 * kPi, 0.005, 20.0), o)[0];
     out.rows.push_back(rel_row("PSA(T = 0.01 s) / PGA, 1 Hz sine", s.psa, 1.0 / (1.0 - 1e-4), 1e-3, "",
-                               "closed form PSA(T -> 0) -> PGA (spectra.md §1.1)"));
+                               "closed form PSA(T -> 0) -> PGA (docs/spectra.md §1.1)"));
   }
   // Plot: the resonance build-up, u w^2 / a0 against the envelope (1 - exp(-zeta w t)) / (2 zeta).
   {
@@ -251,10 +251,10 @@ CaseOutput run_closed_forms(const CaseEnv&) {
 }
 
 // FFT method against NJ at the study's 0.5 % damping on a synthetic motion (no external fixture exists at
-// 0.5 %, spectra.md). Tolerance 1 %: the FFT method's trailing pad of ln(100)/(zeta w) lets 1 % of the
-// end-of-record response wrap around (spectra.md §1.5; it measured 0.4 % on RSN8883, issue 2 asks 0.5 %
-// there; on this shorter record the response at the end is larger relative to the peak). Periods >= 50 dt,
-// where linear and band-limited interpolation see the same input.
+// 0.5 %, docs/spectra.md). Tolerance 1 %: the FFT method's trailing pad of ln(100)/(zeta w) lets 1 % of the
+// end-of-record response wrap around (docs/spectra.md §1.5; it measured 0.4 % on RSN8883 against the
+// 0.5 % asked there; on this shorter record the response at the end is larger relative to the peak). Periods
+// >= 50 dt, where linear and band-limited interpolation see the same input.
 CaseOutput run_fft_vs_nj(const CaseEnv&) {
   sp::SynthParams sy;
   sy.magnitude = 6.5, sy.distance_km = 20.0, sy.seed = 7, sy.dt = 0.01;
@@ -273,7 +273,7 @@ CaseOutput run_fft_vs_nj(const CaseEnv&) {
   CaseOutput out;
   out.rows.push_back(
       worst_rel("SD at 0.5 %, FFT method against NJ", o.periods, b, a, 1e-2, "m",
-                "NJ (spectra.md §1.2) as reference; tol 1 % = the 1 % decay pad, spectra.md §1.5"));
+                "NJ (docs/spectra.md §1.2) as reference; tol 1 % = the 1 % decay pad, docs/spectra.md §1.5"));
   auto& p = out.figure.emplace().panels.emplace_back();
   out.figure->title = "SD at 0.5 %: FFT against NJ, synthetic M6.5 R20 km";
   p.xlabel = "period (s)", p.ylabel = "SD (m)", p.logx = p.logy = true;

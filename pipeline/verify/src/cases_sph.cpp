@@ -1,8 +1,8 @@
-// SPH verification cases (solver.md §6): hydrostatic tank at rest; free decay of a first-mode tilt (period
-// against the linear period, logarithmic-decrement damping against water's 0.5 %, convergence over three
-// resolutions); small-amplitude harmonic forcing against the analytic modal solution.
-// Resolutions per level are chosen for the budgets (quick: CI, <= 8 min on 2 cores; full: <= 2 h) and
-// recorded in each case's settings.
+// SPH verification cases (docs/solver.md §6): hydrostatic tank at rest; free decay of a first-mode tilt
+// (period against the linear period, logarithmic-decrement damping against water's 0.5 %, convergence over
+// three resolutions); small-amplitude harmonic forcing against the analytic modal solution. Resolutions per
+// level are chosen for the budgets (quick: CI, <= 8 min on 2 cores; full: <= 2 h) and recorded in each case's
+// settings.
 #include <algorithm>
 #include <cmath>
 
@@ -27,8 +27,8 @@ std::string sim_id(const solver::SimulationConfig& c, const std::string& kind) {
 
 // ------------------------------------------------------------------------------------------ hydrostatic
 
-/// solver.md §6 test 3: after 2 s at rest, bottom pressure within 2 % of rho0 g D, no particle moves more
-/// than 0.1 dx, none leaves, mass exact.
+/// docs/solver.md §6 test 3: after 2 s at rest, bottom pressure within 2 % of rho0 g D, no particle moves
+/// more than 0.1 dx, none leaves, mass exact.
 CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   const SimRun& r = env.sim(id);
   const double D = r.run_json.at("model_tank").at("still_depth_m").get<double>();
@@ -41,7 +41,7 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   const double pb = -r.health.bottom_force.back() / area;
   out.rows.push_back(rel_row(fmt::format("mean bottom pressure at t = {} s", r.probes.t.back()), pb,
                              rho0 * g * D, 0.02, "Pa",
-                             "rho0 g D (hydrostatics); tolerance solver.md §6 test 3"));
+                             "rho0 g D (hydrostatics); tolerance docs/solver.md §6 test 3"));
   // Wall profile at t = 2 s (Shepard-interpolated from the liquid, one h inside the wall): the lowest point
   // at least 2h above the bottom and 2h below the surface, where the kernel support lies inside the liquid
   // vertically (closer to either the interpolation sees liquid on one side only and is biased by
@@ -68,11 +68,11 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   // liquid relaxes by 0.2 dx at dx 0.1 m, 0.5 dx at 0.05 m, with a decaying flow; reported.
   if (r.config.tank.is_box())
     out.rows.push_back(max_row("max particle displacement / dx over 2 s", disp / r.config.dx, 0.1, "",
-                               "solver.md §6 test 3 (no particle moves more than 0.1 dx)"));
+                               "docs/solver.md §6 test 3 (no particle moves more than 0.1 dx)"));
   else
     out.rows.push_back(info_row("max particle displacement / dx over 2 s (ring packing relaxes)",
                                 disp / r.config.dx, 0.1, "",
-                                "solver.md §6 test 3's 0.1 dx, reported for the ring packing"));
+                                "docs/solver.md §6 test 3's 0.1 dx, reported for the ring packing"));
   sph::mass_rows(r, out.rows, "at rest");
   auto& p = out.figure.emplace().panels.emplace_back();
   out.figure->title =
@@ -141,17 +141,17 @@ void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const double dx = s.dxs[i];
     const bool finest = i + 1 == fits.size();
-    Row r =
-        finest ? rel_row(fmt::format("free-decay period, dx = {} m (finest)", dx), fits[i].period, t_lin[i],
-                         s.finest_rtol, "s", "linear period analytic.md §2.2/§2.3; tolerance " + s.tol_source)
-               : info_row(fmt::format("free-decay period, dx = {} m", dx), fits[i].period, t_lin[i], "s",
-                          "linear period analytic.md §2.2/§2.3 (reported)");
+    Row r = finest ? rel_row(fmt::format("free-decay period, dx = {} m (finest)", dx), fits[i].period,
+                             t_lin[i], s.finest_rtol, "s",
+                             "linear period docs/analytic.md §2.2/§2.3; tolerance " + s.tol_source)
+                   : info_row(fmt::format("free-decay period, dx = {} m", dx), fits[i].period, t_lin[i], "s",
+                              "linear period docs/analytic.md §2.2/§2.3 (reported)");
     r.note = fmt::format("{} zero crossings, error {:+.2f} %", fits[i].crossings.size(),
                          100 * (fits[i].period / t_lin[i] - 1));
     out.rows.push_back(r);
-    Row z =
-        info_row(fmt::format("free-decay damping ratio (log decrement), dx = {} m", dx), fits[i].damping,
-                 0.005, "", "water 0.5 % (solver.md §1 'Numerical damping'): reported, numerical damping");
+    Row z = info_row(fmt::format("free-decay damping ratio (log decrement), dx = {} m", dx), fits[i].damping,
+                     0.005, "",
+                     "water 0.5 % (docs/solver.md §1 'Numerical damping'): reported, numerical damping");
     z.note = fmt::format("{} half-cycle peaks", fits[i].peak_a.size());
     out.rows.push_back(z);
     err.push_back(std::abs(fits[i].period / t_lin[i] - 1));
@@ -159,18 +159,20 @@ void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std
   }
   if (fits.size() < 3) return;
   // Convergence: error of the period ~ C dx^p. Pass bound p >= 0.5 (the error must clearly fall with dx;
-  // WCSPH with the cubic kernel is at best second order, solver.md §6 test 4 asks it to fall below 2 %).
+  // WCSPH with the cubic kernel is at best second order, docs/solver.md §6 test 4 asks it to fall below 2 %).
   const auto pf = fit_power_law(s.dxs, err);
-  Row o = min_row("observed order of the period error (fit of log error vs log dx)", pf.order, 0.5, "",
-                  "convergence study over 3 resolutions (issue 7); bound: error falls at order >= 0.5");
+  Row o =
+      min_row("observed order of the period error (fit of log error vs log dx)", pf.order, 0.5, "",
+              "convergence study over 3 resolutions (docs/study.md §5); bound: error falls at order >= 0.5");
   o.note = fmt::format("errors {:.3f} / {:.3f} / {:.3f} % at dx = {} / {} / {} m", 100 * err[0], 100 * err[1],
                        100 * err[2], s.dxs[0], s.dxs[1], s.dxs[2]);
   out.rows.push_back(o);
-  // Damping: artificial viscosity nu ~ alpha h c0 / 10 grows with dx (solver.md §1), so the measured
+  // Damping: artificial viscosity nu ~ alpha h c0 / 10 grows with dx (docs/solver.md §1), so the measured
   // damping must fall with dx (stated bound: fitted order > 0).
   const auto zf = fit_power_law(s.dxs, zeta);
-  Row q = min_row("observed order of the damping ratio vs dx (must fall with dx)", zf.order, 0.0, "",
-                  "solver.md §1 'Numerical damping' (nu ~ alpha h c0/10 grows with dx); bound order > 0");
+  Row q =
+      min_row("observed order of the damping ratio vs dx (must fall with dx)", zf.order, 0.0, "",
+              "docs/solver.md §1 'Numerical damping' (nu ~ alpha h c0/10 grows with dx); bound order > 0");
   q.note = fmt::format("zeta {:.4f} / {:.4f} / {:.4f}", zeta[0], zeta[1], zeta[2]);
   out.rows.push_back(q);
 }
@@ -238,14 +240,14 @@ Case decay_case(const DecaySpec& s) {
 
 // ------------------------------------------------------------------------------------------- harmonic
 
-/// solver.md §6 test 5: small harmonic base motion away from resonance (f = f1/2, a0 = 0.03 g), wall
-/// elevation against the analytic modal solution (analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the SPH
-/// probe's x), correlation >= 0.95 and peak within 10 % over the first 10 s. Three stated choices, each
+/// docs/solver.md §6 test 5: small harmonic base motion away from resonance (f = f1/2, a0 = 0.03 g), wall
+/// elevation against the analytic modal solution (docs/analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the
+/// SPH probe's x), correlation >= 0.95 and peak within 10 % over the first 10 s. Three stated choices, each
 /// measured on the 2D case (tests/solver/test_harmonic.cpp): the amplitude ramps in as (1 - cos) over 1.5
 /// forcing periods (from rest the undamped reference keeps a free first-mode vibration that the damped SPH
 /// liquid cannot: alone it caps the correlation near 0.89); probe lines 2h inside the walls (the column
 /// next to a dynamic wall is nearly pinned; at h the peak reads 34 % low); delta-SPH 0.1 with alpha = 0.01
-/// (solver.md §1 allows it for coarse runs; the paper's alpha = 0.1 reads -15 % at L/dx = 30).
+/// (docs/solver.md §1 allows it for coarse runs; the paper's alpha = 0.1 reads -15 % at L/dx = 30).
 CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id, double f) {
   const SimRun& r = env.sim(id);
   const auto& c = r.config;
@@ -267,11 +269,11 @@ CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id, double f)
   const auto s = slice(r.probes.t, antisymmetric(r.probes), 0.0, 10.0),
              a = slice(r.probes.t, an_p, 0.0, 10.0);
   CaseOutput out;
-  out.rows.push_back(min_row("correlation of (eta+ - eta-)/2 with the modal solution, 0-10 s", pearson(s, a),
-                             0.95, "",
-                             "analytic.md §4 recipe 2 (8 modes, zeta 0.5 %); bound solver.md §6 test 5"));
+  out.rows.push_back(
+      min_row("correlation of (eta+ - eta-)/2 with the modal solution, 0-10 s", pearson(s, a), 0.95, "",
+              "docs/analytic.md §4 recipe 2 (8 modes, zeta 0.5 %); bound docs/solver.md §6 test 5"));
   out.rows.push_back(rel_row("peak |(eta+ - eta-)/2|, 0-10 s", max_abs(s), max_abs(a), 0.10, "m",
-                             "analytic modal solution at the probe x; tolerance solver.md §6 test 5"));
+                             "analytic modal solution at the probe x; tolerance docs/solver.md §6 test 5"));
   sph::probe_reading_rows(r, 1.5 / f, f, false, out.rows, nullptr);
   sph::mass_rows(r, out.rows, "harmonic");
   auto& p = out.figure.emplace().panels.emplace_back();
@@ -315,8 +317,8 @@ Case probe_lines_case();                          // cases_probes.cpp
 std::vector<Case> sph_cases(Level level) {
   const bool quick = level == Level::Quick;
   // 2D decay: the x-z slice of a 0.6 m box at D/L = 0.33 (tests/solver/test_free_decay.cpp), tilt 0.03 m;
-  // quick L/dx = 30, 40, 60, full 40, 60, 80 (solver.md §6 test 4: 2 % at L/dx >= 60). At the paper's
-  // D/L = 0.67 the period is 4-5 % short at L/dx = 60 (dynamic-boundary wall layer): see the issue note.
+  // quick L/dx = 30, 40, 60, full 40, 60, 80 (docs/solver.md §6 test 4: 2 % at L/dx >= 60). At the paper's
+  // D/L = 0.67 the period is 4-5 % short at L/dx = 60 (dynamic-boundary wall layer; docs/solver.md §6).
   const std::string box2d = "box:L=0.6,B=0.6,H=0.4";
   // 2D harmonic: D/L = 0.67 (the paper's), L/dx = 30.
   const std::string box2h = "box:L=0.6,B=0.6,H=0.6";
@@ -346,7 +348,7 @@ std::vector<Case> sph_cases(Level level) {
                0.02,
                2,
                {0.02, 0.015, 0.01},
-               "2 % (solver.md §6 test 4, L/dx >= 60)"};
+               "2 % (docs/solver.md §6 test 4, L/dx >= 60)"};
   if (!quick) d2.dxs = {0.015, 0.01, 0.0075};
   cs.push_back(decay_case(d2));
   // 3D decay. The boxes are wide: in a box 8 particles wide (the 2D tank made 3D, 0.12 m at dx 0.015 m) the
@@ -356,7 +358,7 @@ std::vector<Case> sph_cases(Level level) {
   // gives -4.9 % at L/h 31 and extrapolates to -8.5 % at L/h 25); 3 % needs L/dx ~ 60-73, too slow for CI.
   // `sph.box3d.decay-h` runs the same box at the 2D case's h = 1.30 dx (coefh 0.75, ~74 neighbours), a
   // stated deviation from the paper's coefh that isolates the 3D solver from the coarser 3D h: quick at
-  // L/dx = 40 (solver.md §6 test 4: 3 % in 3D coarse), full adds L/dx = 60 (2 %). At L/dx = 30 it is
+  // L/dx = 40 (docs/solver.md §6 test 4: 3 % in 3D coarse), full adds L/dx = 60 (2 %). At L/dx = 30 it is
   // overdamped (zeta ~ 0.4, -12 %). Damped at zeta ~ 0.2, the L/dx = 40 run's fourth half cycle from T1/2
   // peaks at 8 % of the first: the fit's hysteresis is 5 % (10 % finds two crossings, no period). Its runs
   // take both cores after the rest (one core: 10 min, the quick level's whole wall time).
@@ -368,11 +370,11 @@ std::vector<Case> sph_cases(Level level) {
                0.03,
                3,
                {0.015},
-               "3 % (solver.md §6 test 4, 3D coarse), at the 2D case's h/dx"};
+               "3 % (docs/solver.md §6 test 4, 3D coarse), at the 2D case's h/dx"};
   dh.coefh = 0.75, dh.hysteresis = 0.05, dh.whole_budget = true;
   if (!quick)
     dh.dxs = {0.015, 0.01}, dh.finest_rtol = 0.02,
-    dh.tol_source = "2 % (solver.md §6 test 4, L/dx >= 60), at the 2D case's h/dx";
+    dh.tol_source = "2 % (docs/solver.md §6 test 4, L/dx >= 60), at the 2D case's h/dx";
   cs.push_back(decay_case(dh));
   if (!quick) {
     cs.push_back(decay_case({"sph.box3d.decay",
@@ -383,7 +385,7 @@ std::vector<Case> sph_cases(Level level) {
                              0.03,
                              3,
                              {0.1, 0.0667, 0.05},
-                             "3 % (solver.md §6 test 4, 3D coarse)"}));
+                             "3 % (docs/solver.md §6 test 4, 3D coarse)"}));
     // The 2D decay tank (D/L = 0.33, tilt 0.03 m) made 3D, 0.36 m wide, at the 2D case's L/dx = 30 and 40.
     cs.push_back(decay_case({"sph.box3d.decay-wide",
                              "box:L=0.6,B=0.36,H=0.3",
@@ -393,7 +395,7 @@ std::vector<Case> sph_cases(Level level) {
                              0.03,
                              3,
                              {0.02, 0.015},
-                             "3 % (solver.md §6 test 4, 3D)"}));
+                             "3 % (docs/solver.md §6 test 4, 3D)"}));
     cs.push_back(decay_case({"sph.cyl3d.decay",
                              cyl,
                              0.6,
@@ -402,7 +404,7 @@ std::vector<Case> sph_cases(Level level) {
                              0.03,
                              3,
                              {0.1, 0.08, 0.0667},
-                             "3 % (solver.md §6 test 4, 3D coarse)"}));
+                             "3 % (docs/solver.md §6 test 4, 3D coarse)"}));
   }
   cs.push_back(harmonic_case("sph.box2d.harmonic", box2h, 0.4, 2, 0.02));
   // Each wall elevation reading against the modal solution at its own x, 3 % at L/dx = 60: full level (at

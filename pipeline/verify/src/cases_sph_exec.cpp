@@ -1,5 +1,6 @@
-// SPH execution cases (solver.md §6 test 6): the same probes for 1 and 2 threads, and a checkpoint-resume run
-// equal to the uninterrupted one. Both compare probes.csv byte for byte (and every probe value bitwise).
+// SPH execution cases (docs/solver.md §6 test 6): the same probes for 1 and 2 threads, and a
+// checkpoint-resume run equal to the uninterrupted one. Both compare probes.csv byte for byte (and every
+// probe value bitwise).
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -64,11 +65,11 @@ CaseOutput run_threads(const CaseEnv& env) {
   const auto [differ, dmax] = compare(env.work_dir / "t1/probes.csv", env.work_dir / "t2/probes.csv");
   CaseOutput out;
   Row r = abs_row("probes.csv rows differing, 1 vs 2 threads", differ, 0.0, 0.0, "rows",
-                  "solver.md §5/§6 test 6 (results independent of the thread count, bitwise)");
+                  "docs/solver.md §5/§6 test 6 (results independent of the thread count, bitwise)");
   if (env.threads < 2) r.note = "run with --threads 1: the 2-thread run was limited to one thread";
   out.rows.push_back(r);
   out.rows.push_back(abs_row("max |difference| of any probe value, 1 vs 2 threads", dmax, 0.0, 0.0, "",
-                             "solver.md §6 test 6 (bitwise equality)"));
+                             "docs/solver.md §6 test 6 (bitwise equality)"));
   const Probes p1 = read_probes(env.work_dir / "t1/probes.csv"),
                p2 = read_probes(env.work_dir / "t2/probes.csv");
   auto& p = out.figure.emplace().panels.emplace_back();
@@ -103,9 +104,9 @@ CaseOutput run_resume(const CaseEnv& env) {
       abs_row("resumed run completed to t", s2.t_end, cfg.duration, 1e-9, "s", "configured duration"));
   const auto [differ, dmax] = compare(env.work_dir / "full/probes.csv", env.work_dir / "resumed/probes.csv");
   out.rows.push_back(abs_row("probes.csv rows differing, resumed vs uninterrupted", differ, 0.0, 0.0, "rows",
-                             "solver.md §4 / §6 test 6 (resume gives the same probes)"));
+                             "docs/solver.md §4 / §6 test 6 (resume gives the same probes)"));
   out.rows.push_back(abs_row("max |difference| of any probe value, resumed vs uninterrupted", dmax, 0.0, 0.0,
-                             "", "solver.md §6 test 6 (bitwise equality)"));
+                             "", "docs/solver.md §6 test 6 (bitwise equality)"));
   const Probes a = read_probes(env.work_dir / "full/probes.csv"),
                b = read_probes(env.work_dir / "resumed/probes.csv");
   auto& p = out.figure.emplace().panels.emplace_back();

@@ -45,12 +45,12 @@ void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& lab
   for (double v : m) drift = std::max(drift, std::abs(v - m.front()));
   rows.push_back(max_row(label + ": liquid mass drift max |m(t) - m(0)| / m(0)",
                          m.empty() ? kNaN : drift / m.front(), 1e-12, "",
-                         "solver.md §6 test 3 (mass exact: fixed particle masses, none may leave)"));
+                         "docs/solver.md §6 test 3 (mass exact: fixed particle masses, none may leave)"));
   double outside = 0;
   for (double v : run.health.outside) outside = std::max(outside, v);
   rows.push_back(abs_row(label + ": particles outside the tank (max over the run)",
                          run.health.outside.empty() ? kNaN : outside, 0.0, 0.0, "",
-                         "solver.md §6 test 3 (none leaves)"));
+                         "docs/solver.md §6 test 3 (none leaves)"));
 }
 
 plot::Series series(std::string label, std::vector<double> x, std::vector<double> y, std::string style) {

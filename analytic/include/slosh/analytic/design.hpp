@@ -1,5 +1,5 @@
 #pragma once
-// Spectrum-based design values (analytic.md §2, §3, §7): maximum sloshing height per method, peak
+// Spectrum-based design values (docs/analytic.md §2, §3, §7): maximum sloshing height per method, peak
 // base shear and overturning moment (SRSS of impulsive and convective), freeboard check and the
 // roof-uplift estimate when the wave exceeds the freeboard.
 #include <filesystem>
@@ -54,7 +54,7 @@ struct SloshingHeight {
   double height = 0.0;            ///< m
   double freeboard_margin = 0.0;  ///< freeboard - height, m (negative: the wave reaches the roof)
   double roof_uplift =
-      0.0;  ///< N, analytic.md §7 static-head estimate (0 when the wave stays below the roof)
+      0.0;  ///< N, docs/analytic.md §7 static-head estimate (0 when the wave stays below the roof)
   double equivalent_head = 0.0;  ///< m, ASCE 7 §15.7.6.1.2 head (height - freeboard)+ [M]
 };
 
@@ -75,7 +75,7 @@ struct DesignResult {
 DesignResult design_values(const Tank& tank, double depth, const SpectralSource& spectrum,
                            const DesignOptions& options);
 
-/// Φ(f/d) of analytic.md §7 for the cylinder: roof force F = rho g R^2 d Φ for the first-mode crest d
+/// Φ(f/d) of docs/analytic.md §7 for the cylinder: roof force F = rho g R^2 d Φ for the first-mode crest d
 /// and a flat roof at freeboard f (adaptive quadrature). Φ(0) = 0.812.
 double cylinder_roof_phi(double f_over_d);
 

@@ -1,16 +1,16 @@
 #pragma once
 // Exact linear potential-flow sloshing of a rigid tank under horizontal base acceleration a_g(t)
-// along x (analytic.md §2): natural modes, the modal (Veletsos 1984) time history, free-surface
+// along x (docs/analytic.md §2): natural modes, the modal (Veletsos 1984) time history, free-surface
 // elevation, wall/base pressures, base shear and overturning moment. Public API used by the
 // pipeline, the verification harness and the solver tests: keep stable.
 //
-// Conventions (analytic.md §2.1):
+// Conventions (docs/analytic.md §2.1):
 //  * modal oscillator  D'' + 2 zeta w D' + w^2 D = -a_g(t), from rest; A_n = w_n^2 D_n (m/s^2);
 //  * x from the tank centre (box: x in [-L/2, L/2]; cylinder: x = r cos(theta)), z up from the base;
 //  * eta(x) = sum_n c_n phi_n(x) A_n / g, so a tank accelerating towards +x first lowers the +x wall;
 //    the quasi-static limit is eta = -x a_g / g (the liquid tilts against the acceleration);
 //  * base shear Q = force of the tank on the liquid along +x = m_i a_g - sum m_cn A_n (this sign
-//    follows from integrating the §2.2/§2.3 pressures; analytic.md writes "+" as a magnitude
+//    follows from integrating the §2.2/§2.3 pressures; docs/analytic.md writes "+" as a magnitude
 //    convention; the quasi-static limit is Q = m a_g). Moments M = m_i h_i a_g - sum m_cn h_cn A_n
 //    about the base line through the tank centre (EBP: walls only; IBP: walls + base).
 // All quantities SI (m, s, kg, N, N m, Pa).
@@ -50,7 +50,7 @@ std::vector<SloshingMode> sloshing_modes(const Tank& tank, double depth, int n_m
 /// flagged excited = false; cylinder: same as sloshing_modes). Used by `slosh periods`.
 std::vector<SloshingMode> natural_modes(const Tank& tank, double depth, int n_modes);
 
-/// Exact rigid (impulsive) part, analytic.md §2.2 / §2.3, series summed with an integral tail
+/// Exact rigid (impulsive) part, docs/analytic.md §2.2 / §2.3, series summed with an integral tail
 /// correction (relative error < 1e-10).
 struct ImpulsiveProperties {
   double mass_ratio = 0.0;        ///< m_i / m
@@ -102,7 +102,7 @@ std::vector<double> wall_elevation(const Tank& tank, double depth, const TimeSer
                                    const ModalOptions& options, double x, double y);
 
 /// Dynamic pressure (Pa) at point (x, y, z) inside the liquid (a wall or base point, or any interior
-/// point): impulsive (rigid, analytic.md §2.2/§2.3, series of `impulsive_terms` terms) and
+/// point): impulsive (rigid, docs/analytic.md §2.2/§2.3, series of `impulsive_terms` terms) and
 /// convective (modal) parts; total = impulsive + convective. Hydrostatic pressure not included.
 struct PressureHistory {
   std::vector<double> impulsive, convective;

@@ -9,7 +9,7 @@
 
 namespace slosh {
 
-/// Standard gravity used by the study (design README §2): 9.81 m/s^2.
+/// Standard gravity used by the study (docs/study.md §2): 9.81 m/s^2.
 inline constexpr double kGravity = 9.81;
 inline constexpr double kPi = 3.14159265358979323846;
 

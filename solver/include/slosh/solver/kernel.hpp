@@ -1,5 +1,5 @@
 #pragma once
-// SPH smoothing kernels with support 2h (solver.md section 1). Written for the pair loop: W(r) and
+// SPH smoothing kernels with support 2h (docs/solver.md section 1). Written for the pair loop: W(r) and
 // F(r) = (dW/dr)/r, so that grad_a W_ab = r_ab F(|r_ab|). Both are branch-free selects so the compiler can
 // vectorise the loop that calls them; outside the support both return 0.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// Public API of slosh::solver: weakly-compressible SPH (WCSPH, SPHysics lineage, design solver.md) for a
+// Public API of slosh::solver: weakly-compressible SPH (WCSPH, SPHysics lineage, design docs/solver.md) for a
 // rigid box or vertical cylinder under a horizontal ground acceleration, solved in the tank frame.
 // Keep this header stable: the pipeline codes against it.
 //
@@ -71,12 +71,12 @@ struct SimulationConfig {
   std::vector<double> pressure_times;  ///< wall pressure profiles written at these times, s
   double pressure_series_dt = 0.1;     ///< low-rate wall pressure time series interval, s (0 = off)
   /// Distance of the wall elevation lines inside the inner surface, m; 0 = two smoothing lengths, 2h
-  /// (solver.md 3). With dynamic boundaries the liquid column next to a wall is nearly pinned, and a line at
-  /// h reads the wall elevation 25-40 % low (measured, 2D L/dx = 30 and 60); 2h is clear of it. A second
-  /// line lies h further in; the elevation at the wall is extrapolated from the two (probes.csv).
+  /// (docs/solver.md 3). With dynamic boundaries the liquid column next to a wall is nearly pinned, and a
+  /// line at h reads the wall elevation 25-40 % low (measured, 2D L/dx = 30 and 60); 2h is clear of it. A
+  /// second line lies h further in; the elevation at the wall is extrapolated from the two (probes.csv).
   double probe_inset = 0.0;
 
-  // --- formulation (solver.md section 1)
+  // --- formulation (docs/solver.md section 1)
   std::string kernel =
       "cubic-spline";         ///< "cubic-spline" (Monaghan & Lattanzio 1985) | "wendland-c2" (Wendland 1995)
   double coefh = 0.92;        ///< h = coefh * sqrt(dim) * dx (SPHysics convention, 2D and 3D)
@@ -103,9 +103,9 @@ struct SimulationConfig {
   double cfl = 0.2;          ///< Courant number of the variable time step
   double first_dt = 5.0e-5;  ///< first time step, s
   int boundary_layers = 2;   ///< dynamic boundary layers (Crespo et al. 2007); 1 .. ceil(2h/dx)
-  /// Cylinder liquid placement (solver.md 2): "rings" (concentric rings at (k + 1/2) dx, conforming to the
-  /// ring walls) | "cartesian" (the paper's lattice, r <= R - dx/2). The Cartesian disc leaves gaps of 1 to
-  /// 2 dx against the smooth wall that drive a spurious circulation at rest (measured: 5 dx displacement,
+  /// Cylinder liquid placement (docs/solver.md 2): "rings" (concentric rings at (k + 1/2) dx, conforming to
+  /// the ring walls) | "cartesian" (the paper's lattice, r <= R - dx/2). The Cartesian disc leaves gaps of 1
+  /// to 2 dx against the smooth wall that drive a spurious circulation at rest (measured: 5 dx displacement,
   /// 19 mm surface error after 2 s at dx 0.05 m); the rings relax by 0.5 dx.
   std::string cylinder_liquid = "rings";
 

@@ -1,5 +1,5 @@
 #pragma once
-// Intensity measures of an acceleration record (spectra.md "What this component does", 3).
+// Intensity measures of an acceleration record (docs/spectra.md "What this component does", 3).
 #include <string>
 
 #include "slosh/common/time_series.hpp"

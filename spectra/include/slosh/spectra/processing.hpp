@@ -1,5 +1,5 @@
 #pragma once
-// Record processing (spectra.md "What this component does", 2): unit conversion, baseline removal,
+// Record processing (docs/spectra.md "What this component does", 2): unit conversion, baseline removal,
 // Butterworth filtering, scaling to a target PGA, linear resampling. All operate on TimeSeries whose
 // `units` is "g", "m/s2" or "cm/s2".
 #include <string>

@@ -1,14 +1,14 @@
 #pragma once
 // Linear SDOF oscillator under ground acceleration, integrated with the Nigam & Jennings (1969)
-// piecewise-exact recurrence (spectra.md §1.2):  u'' + 2 zeta w u' + w^2 u = -a_g(t),
+// piecewise-exact recurrence (docs/spectra.md §1.2):  u'' + 2 zeta w u' + w^2 u = -a_g(t),
 // a_g linear between samples. Exact for any dt; used by the spectra and by the analytic modal model.
 #include <cmath>
 #include <vector>
 
 namespace slosh::spectra {
 
-/// The eight recurrence coefficients x_{i+1} = A x_i + B [a_g,i; a_g,i+1], forcing -a_g (spectra.md §1.2,
-/// EERL 1968 eq. 2.7d/e).
+/// The eight recurrence coefficients x_{i+1} = A x_i + B [a_g,i; a_g,i+1], forcing -a_g (docs/spectra.md
+/// §1.2, EERL 1968 eq. 2.7d/e).
 struct NigamJennings {
   double a11, a12, a21, a22;
   double b11, b12, b21, b22;
@@ -36,7 +36,7 @@ struct NigamJennings {
   }
 };
 
-/// Zero-order-hold (step-invariant) variant used by USGS PRISM (spectra.md §1.3):
+/// Zero-order-hold (step-invariant) variant used by USGS PRISM (docs/spectra.md §1.3):
 /// y_{k} = A y_{k-1} + [e, f]^T a_k for u'' + 2 zeta w u' + w^2 u = +a_g (PRISM's sign), A = the NJ A,
 /// e = (1 - a11)/w^2, f = a12. Offered for comparison with PRISM; NJ (first-order hold) is the default.
 struct ZeroOrderHold {

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic response spectra of a ground acceleration (spectra.md §1). Public API (keep stable).
+// Elastic response spectra of a ground acceleration (docs/spectra.md §1). Public API (keep stable).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -54,7 +54,7 @@ struct SpectrumPoint {
 /// results do not depend on the thread count. Short periods (mode LinearSubstep): each step is divided
 /// into ns = int(10 dt/T - 0.01) + 1 sub-steps of linearly interpolated excitation (Boore's ns rule),
 /// which only refines the peak search (NJ is exact for linear excitation); FftResample: the record is
-/// band-limited (FFT) upsampled by ns first. Fft method: spectra.md §1.5, zero-padded by
+/// band-limited (FFT) upsampled by ns first. Fft method: docs/spectra.md §1.5, zero-padded by
 /// ln(100)/(zeta w) seconds (needs zeta > 0), evaluated serially (a cross-check, not the fast path).
 std::vector<SpectrumPoint> response_spectrum(const TimeSeries& accel, const SpectrumOptions& options);
 
@@ -64,8 +64,8 @@ std::string to_string(SpectrumMethod m);
 ShortPeriodMode parse_short_period_mode(const std::string& name);
 SpectrumMethod parse_spectrum_method(const std::string& name);
 
-/// Boore's number of sub-steps for period T at sample interval dt (spectra.md §1.6); saturates at INT_MAX
-/// for periods so short that the count would not fit (validate() rejects those).
+/// Boore's number of sub-steps for period T at sample interval dt (docs/spectra.md §1.6); saturates at
+/// INT_MAX for periods so short that the count would not fit (validate() rejects those).
 int substeps_for(double period, double dt);
 
 /// RotD50 / RotD100 of PSA (m/s^2) for two horizontal components (Boore 2010): the displacement

@@ -1,5 +1,5 @@
 #pragma once
-// Stochastic point-source synthetic motions (Boore 2003, PAGEOPH 160:635-676; spectra.md "Synthetic
+// Stochastic point-source synthetic motions (Boore 2003, PAGEOPH 160:635-676; docs/spectra.md "Synthetic
 // motions"): Saragoni-Hart windowed Gaussian white noise -> FFT -> normalised to unit mean-square
 // amplitude -> times the target Fourier amplitude A(f) -> inverse FFT. The window starts at t = 4 s
 // (a quiet lead that holds the precursor of the zero-phase spectral shaping).

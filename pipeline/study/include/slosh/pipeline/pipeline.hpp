@@ -1,7 +1,7 @@
 #pragma once
 // `slosh study`: a study file -> a TaskGraph of stages (motions, spectra, periods, analytic, SPH,
 // comparisons, tables, plots, report) -> run on the LocalExecutor, or over MPI ranks (mpi.hpp), or as one
-// share of a job array (--shard) -> OUT/ (design README section 4).
+// share of a job array (--shard) -> OUT/ (docs/study.md section 4).
 //
 // Example:
 //   slosh::pipeline::StudyRunOptions o;

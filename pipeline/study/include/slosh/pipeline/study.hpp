@@ -31,7 +31,7 @@
 
 namespace slosh::pipeline {
 
-/// Stochastic point-source recipe (Boore 2003; spectra.md "Synthetic motions").
+/// Stochastic point-source recipe (Boore 2003; docs/spectra.md "Synthetic motions").
 struct SynthRecipe {
   double magnitude = 6.0;        ///< moment magnitude M
   double distance_km = 10.0;     ///< hypocentral distance R, km
@@ -91,7 +91,7 @@ struct SolverSettings {
   solver::SimulationConfig config = study_solver_defaults();
   double window = 0.0;                ///< simulated duration, s (0 = the whole processed record)
   std::string window_start = "auto";  ///< "auto" (1 s before 5 % Arias intensity) or seconds into the record
-  /// Wall elevation lines this many smoothing lengths inside the walls (solver.md 3: 2h, clear of the
+  /// Wall elevation lines this many smoothing lengths inside the walls (docs/solver.md 3: 2h, clear of the
   /// layer that dynamic boundary particles pin; a second line lies h further in, for the wall extrapolation).
   double probe_inset_h = 2.0;
   std::vector<double> pressure_times{2.3, 2.7, 3.0};  ///< s from the window start (paper Figs. 15, 16)

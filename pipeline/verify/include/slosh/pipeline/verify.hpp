@@ -29,8 +29,8 @@
 //     "rows": [ {"case": "sph.box2d.decay", "quantity": "free-decay period, dx = 0.05 m",
 //                "measured": 1.998, "expected": 1.9903, (null when not a number, e.g. a skipped case)
 //                "tolerance": 0.02, "check": "rel" | "abs" | "min" | "max" | "info",
-//                "units": "s", "source": "analytic.md §2.2 closed form; tolerance solver.md §6 test 4",
-//                "status": "pass" | "fail" | "skipped" | "info", "note": ""} ]
+//                "units": "s", "source": "docs/analytic.md §2.2 closed form; tolerance docs/solver.md §6 test
+//                4", "status": "pass" | "fail" | "skipped" | "info", "note": ""} ]
 //   }
 //   check semantics: rel |m - e| <= tol |e|; abs |m - e| <= tol; min m >= e; max m <= e (tolerance unused,
 //   0); info: reported only, never pass or fail (e.g. the damping ratio beside water's 0.5 %).
