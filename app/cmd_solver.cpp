@@ -122,7 +122,7 @@ void run_simulate(SimulateArgs& a) {
   for (const auto& f : solver::config_fields())
     if (const auto* m = std::get_if<std::vector<double> solver::SimulationConfig::*>(&f.member);
         m && !a.lists[std::string(f.name)].empty())
-      c.** m = parse_list(a.lists[std::string(f.name)], f.option().c_str());
+      c.*(*m) = parse_list(a.lists[std::string(f.name)], f.option().c_str());
   if (a.count_only) {
     const auto e = solver::estimate(c);
     std::printf(

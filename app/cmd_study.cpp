@@ -1,7 +1,6 @@
 // `slosh study`: the whole study as one command (slosh::pipeline_study).
 #include <cstdio>
 #include <memory>
-
 #include <optional>
 
 #include "commands.hpp"
@@ -76,6 +75,12 @@ void add_study_commands(CLI::App& app) {
             "started as one of several MPI ranks, but this slosh was built without MPI (SLOSH_MPI=OFF or no "
             "MPI found): every rank would run the whole study. Install libopenmpi-dev and rebuild, or run "
             "job-array shards (slosh study --shard K/N)");
+      }
+      if (!opt->shard.empty()) {
+        if (launch.rank != 0) throw CLI::RuntimeError(2);
+        throw InputError(
+            "--shard K/N splits the study over job-array elements; under mpirun rank 0 already "
+            "hands the cases to the ranks: give one or the other");
       }
       mpi.emplace();
       if (mpi->size() > 1) opt->mpi = &*mpi;

@@ -117,44 +117,42 @@ void check_float_lists(bool avx512) {
   const float rc2 = static_cast<float>(s.p.rc2);
   if (avx512 && !s.p.avx512)
     slosh::test::skip_case("this CPU has no AVX-512: its compaction path cannot run");
-  {
-    std::size_t total = 0, mismatches = 0, geometry = 0;
-    for (std::size_t a = 0; a < s.f.n; ++a) {
-      std::array<float, 3> xa{};
-      for (int d = 0; d < 3; ++d) xa[d] = s.f.xf[d][a];
-      std::array<int, 3> cell{};
-      for (int d = 0; d < 3; ++d) cell[d] = s.g.coord(s.f.x[d][a], d);
-      std::array<std::size_t, 2 * Grid<3>::kRows> rows{}, rg{};
-      s.g.rows(cell, rows);
-      s.g.ranges(rows, s.g.fstart, rg);
-      RecordOp::Acc acc;
-      for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, avx512);
-      // Brute force in the same float arithmetic: r_ab = x_a - x_b by component, r^2 summed x, y, z.
-      std::vector<std::size_t> want;
-      for (std::size_t b = 0; b < s.f.n; ++b) {
-        float r2 = 0.0f;
-        for (int d = 0; d < 3; ++d) r2 += (xa[d] - s.f.xf[d][b]) * (xa[d] - s.f.xf[d][b]);
-        if (r2 < rc2) want.push_back(b);
-      }
-      std::vector<std::size_t> got = acc.b;
-      std::sort(got.begin(), got.end());
-      total += want.size();
-      if (got != want) ++mismatches;
-      for (std::size_t k = 0; k < acc.b.size(); ++k) {
-        const std::size_t b = acc.b[k];
-        const auto& e = acc.geo[k];
-        bool ok = true;
-        for (int d = 0; d < 3; ++d) ok = ok && e[d] == xa[d] - s.f.xf[d][b];
-        ok = ok && std::abs(e[3] - (e[0] * e[0] + e[1] * e[1] + e[2] * e[2])) <= 1e-6f * e[3];
-        if (!ok) ++geometry;
-      }
+  std::size_t total = 0, mismatches = 0, geometry = 0;
+  for (std::size_t a = 0; a < s.f.n; ++a) {
+    std::array<float, 3> xa{};
+    for (int d = 0; d < 3; ++d) xa[d] = s.f.xf[d][a];
+    std::array<int, 3> cell{};
+    for (int d = 0; d < 3; ++d) cell[d] = s.g.coord(s.f.x[d][a], d);
+    std::array<std::size_t, 2 * Grid<3>::kRows> rows{}, rg{};
+    s.g.rows(cell, rows);
+    s.g.ranges(rows, s.g.fstart, rg);
+    RecordOp::Acc acc;
+    for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, avx512);
+    // Brute force in the same float arithmetic: r_ab = x_a - x_b by component, r^2 summed x, y, z.
+    std::vector<std::size_t> want;
+    for (std::size_t b = 0; b < s.f.n; ++b) {
+      float r2 = 0.0f;
+      for (int d = 0; d < 3; ++d) r2 += (xa[d] - s.f.xf[d][b]) * (xa[d] - s.f.xf[d][b]);
+      if (r2 < rc2) want.push_back(b);
     }
-    std::printf("float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab\n",
-                avx512 ? "AVX-512" : "portable", s.f.n, total, mismatches, geometry);
-    CHECK(total > 50 * s.f.n);  // a full 3D neighbourhood: not vacuous
-    CHECK(mismatches == 0);
-    CHECK(geometry == 0);
+    std::vector<std::size_t> got = acc.b;
+    std::sort(got.begin(), got.end());
+    total += want.size();
+    if (got != want) ++mismatches;
+    for (std::size_t k = 0; k < acc.b.size(); ++k) {
+      const std::size_t b = acc.b[k];
+      const auto& e = acc.geo[k];
+      bool ok = true;
+      for (int d = 0; d < 3; ++d) ok = ok && e[d] == xa[d] - s.f.xf[d][b];
+      ok = ok && std::abs(e[3] - (e[0] * e[0] + e[1] * e[1] + e[2] * e[2])) <= 1e-6f * e[3];
+      if (!ok) ++geometry;
+    }
   }
+  std::printf("float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab\n",
+              avx512 ? "AVX-512" : "portable", s.f.n, total, mismatches, geometry);
+  CHECK(total > 50 * s.f.n);  // a full 3D neighbourhood: not vacuous
+  CHECK(mismatches == 0);
+  CHECK(geometry == 0);
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 //   (--list-test-cases runs with --no-skip), and running it alone exits 77: ctest reports it "Skipped";
 //   `--no-skip` runs it;
 // - a case that skips itself at run time (missing ../shared data, a CPU feature) calls
-//   slosh::test::skip_case() (skip.hpp), which also exits 77.
+//   slosh::test::skip_case() (skip.hpp), which exits 77, or 1 if a check of the case had already failed;
+// - a --test-case filter that matches no case at all (a renamed case) is an error, exit 1.
 // Decorate a known failing case `* doctest::may_fail() * doctest::skip()`: skipped by default, and when run
 // with --no-skip its failure is reported ("failed as expected") without failing the binary.
 #define DOCTEST_CONFIG_IMPLEMENT
@@ -12,14 +13,21 @@
 
 #include <cstdio>
 #include <cstring>
+#include <sstream>
+
+#include "skip.hpp"
 
 namespace {
 
-// The run's statistics, read after Context::run() (doctest offers them only to reporters).
+// doctest offers a run's statistics only to reporters: this listener keeps the two the main needs. Static
+// because doctest constructs its listeners itself; one test process runs one Context at a time.
 struct RanCases : doctest::IReporter {
-  static inline unsigned passing_filters = 0;  // set once per process by test_run_end
+  static inline unsigned passing_filters = 0;  ///< of the last run or query
+  static inline bool any_failed = false;       ///< a failed assertion so far in this process
   explicit RanCases(const doctest::ContextOptions&) {}
-  void report_query(const doctest::QueryData&) override {}
+  void report_query(const doctest::QueryData& q) override {
+    if (q.run_stats) passing_filters = q.run_stats->numTestCasesPassingFilters;
+  }
   void test_run_start() override {}
   void test_run_end(const doctest::TestRunStats& s) override {
     passing_filters = s.numTestCasesPassingFilters;
@@ -27,10 +35,10 @@ struct RanCases : doctest::IReporter {
   void test_case_start(const doctest::TestCaseData&) override {}
   void test_case_reenter(const doctest::TestCaseData&) override {}
   void test_case_end(const doctest::CurrentTestCaseStats&) override {}
-  void test_case_exception(const doctest::TestCaseException&) override {}
+  void test_case_exception(const doctest::TestCaseException&) override { any_failed = true; }
   void subcase_start(const doctest::SubcaseSignature&) override {}
   void subcase_end() override {}
-  void log_assert(const doctest::AssertData&) override {}
+  void log_assert(const doctest::AssertData& a) override { any_failed = any_failed || a.m_failed; }
   void log_message(const doctest::MessageData&) override {}
   void test_case_skipped(const doctest::TestCaseData&) override {}
 };
@@ -42,17 +50,42 @@ bool has_arg(int argc, char** argv, const char* prefix) {
   return false;
 }
 
+bool filters_by_name(int argc, char** argv) {
+  return has_arg(argc, argv, "--test-case=") || has_arg(argc, argv, "-tc=") ||
+         has_arg(argc, argv, "--dt-test-case=") || has_arg(argc, argv, "--dt-tc=");
+}
+
+// The number of cases the command line's filters select when skip decorations are ignored.
+unsigned selected_ignoring_skip(int argc, char** argv) {
+  doctest::Context q(argc, argv);
+  std::ostringstream quiet;
+  q.setCout(&quiet);
+  q.setOption("no-skip", true);
+  q.setOption("count", true);
+  q.run();
+  return RanCases::passing_filters;
+}
+
 }  // namespace
 
+namespace slosh::test {
+bool any_check_failed() { return RanCases::any_failed; }
+}  // namespace slosh::test
+
 int main(int argc, char** argv) {
-  doctest::Context ctx(argc, argv);
   const bool listing = has_arg(argc, argv, "--list-test-cases") || has_arg(argc, argv, "-ltc");
-  if (listing) ctx.setOption("no-skip", true);  // ctest registers the skipped cases too
-  const int rc = ctx.run();
-  if (ctx.shouldExit() || listing) return rc;
-  if (rc == 0 && RanCases::passing_filters == 0 && has_arg(argc, argv, "--test-case")) {
-    std::printf("SKIPPED: the selected test case is decorated doctest::skip (run with --no-skip)\n");
-    return 77;
+  int rc = 0;
+  {
+    doctest::Context ctx(argc, argv);
+    if (listing) ctx.setOption("no-skip", true);  // ctest registers the skipped cases too
+    rc = ctx.run();
+    if (ctx.shouldExit() || listing) return rc;
   }
-  return rc;
+  if (rc != 0 || RanCases::passing_filters != 0 || !filters_by_name(argc, argv)) return rc;
+  if (selected_ignoring_skip(argc, argv) == 0) {
+    std::printf("ERROR: no test case matches the --test-case filter\n");
+    return 1;
+  }
+  std::printf("SKIPPED: the selected test case is decorated doctest::skip (run with --no-skip)\n");
+  return 77;
 }

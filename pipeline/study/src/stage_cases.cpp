@@ -459,7 +459,7 @@ void preflight_sph(const Study& st) {
     check_config(st, base_config(st.tank(k.tank).tank, k.fill, st.solver), "case " + k.id(), false);
   for (const auto& t : st.tanks)
     for (double f : st.periods.sph_free_decay ? st.period_fills
-                    : st.periods.damping_check&&& t == &st.tanks.front()
+                    : (st.periods.damping_check && &t == &st.tanks.front())
                         ? std::vector<double>{st.case_fills.front()}
                         : std::vector<double>{}) {
       auto cfg = base_config(t.tank, f, st.solver);

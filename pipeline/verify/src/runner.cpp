@@ -352,7 +352,10 @@ std::vector<Case> select_cases(const VerifyOptions& o) {
 VerifyReport run_verify(const VerifyOptions& o) {
   const std::vector<Case> selected = select_cases(o);
   if (selected.empty())
-    throw InputError(fmt::format("--only '{}' with --data: no verification case matches", o.only));
+    throw InputError(fmt::format("--only '{}' --data {}: no verification case matches", o.only,
+                                 o.data == DataFilter::Any    ? "any"
+                                 : o.data == DataFilter::None ? "none"
+                                                              : "shared"));
   return run_cases(selected, o);
 }
 

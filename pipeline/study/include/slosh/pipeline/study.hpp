@@ -81,7 +81,7 @@ struct AnalyticSettings {
 };
 
 /// The study's default solver configuration: SimulationConfig's defaults with the study defaults of its
-/// field table (solver/config_fields.hpp) where they differ (pipeline/src/settings.cpp).
+/// field table (solver/config_fields.hpp) where they differ (pipeline/study/src/settings.cpp).
 solver::SimulationConfig study_solver_defaults();
 
 /// SPH settings: the study keys solver.NAME of SimulationConfig's fields (StudyUse::Key in its field table),
