@@ -3,8 +3,8 @@
 // key, its `slosh simulate` option and help, its range check, whether it can change a run's result, and how
 // a study sets it. SimulationConfig::validate(), to_json() and result_json() (run.json, every hash, the
 // checkpoint's physics fingerprint), the study's solver.* keys with their defaults
-// (pipeline/study/src/settings.cpp) and the simulate options (app/cmd_solver.cpp) are all read from it, so adding
-// a solver option is one row here plus its physics (ARCHITECTURE.md, "How to add").
+// (pipeline/study/src/settings.cpp) and the simulate options (app/cmd_solver.cpp) are all read from it, so
+// adding a solver option is one row here plus its physics (ARCHITECTURE.md, "How to add").
 #include <filesystem>
 #include <limits>
 #include <string>
