@@ -210,7 +210,7 @@ class GraphRun {
     json files = json::object();
     const fs::path stamp_path = o_.out_dir / ".tasks" / stamp_name(t.id);
     std::optional<Held> claim;  // held until the stamp is written, below
-    bool beside = false;
+    RunMode mode;
     if (o_.cancel && o_.cancel->load()) {
       res.status = TaskStatus::Cancelled;
       res.error = "not started: run interrupted";
@@ -226,9 +226,9 @@ class GraphRun {
         res.error = "not started: run interrupted while another process held the task";
       } else if (!o_.force && claim->waited && reuse(stamp_path, res, digest, files)) {
       } else {
-        degraded = degraded && t.runs_after_failure;
-        beside = degraded && intact_good(read_json(stamp_path), o_.out_dir);
-        run(i, threads, res, dep_out, dep_state, digest, files, degraded, beside);
+        mode.degraded = degraded && t.runs_after_failure;
+        mode.beside = mode.degraded && intact_good(read_json(stamp_path), o_.out_dir);
+        run(i, threads, res, dep_out, dep_state, digest, files, mode);
       }
     }
     if (res.status != TaskStatus::Reused)
@@ -239,7 +239,7 @@ class GraphRun {
     results_[i] = res;
     digests_[i] = digest;
     const json entry = result_json(res, digest, files);
-    if (res.status == TaskStatus::Done && !beside) write_text_atomic(stamp_path, entry.dump(1));
+    if (res.status == TaskStatus::Done && !mode.beside) write_text_atomic(stamp_path, entry.dump(1));
     manifest_tasks_[t.id] = entry;
     write_manifest_locked();
   }
@@ -296,7 +296,7 @@ class GraphRun {
   }
 
   void run(std::size_t i, int threads, TaskResult& res, const std::map<std::string, json>& dep_out,
-           const DepStates& dep_state, std::string& digest, json& files, bool degraded, bool beside) {
+           const DepStates& dep_state, std::string& digest, json& files, RunMode mode) {
     const Task& t = g_.task(i);
     sink_.task_started(t.id, t.kind);
     TaskCall call;
@@ -308,12 +308,12 @@ class GraphRun {
     std::optional<json> remote;
     try {
       // A degraded run stays here: only this process knows to write beside intact outputs.
-      if (!degraded) remote = ex_.run_elsewhere(g_, call);
+      if (!mode.degraded) remote = ex_.run_elsewhere(g_, call);
     } catch (const std::exception& e) {
       remote = json{{"status", "failed"}, {"error", e.what()}, {"start", utc_now()}, {"end", utc_now()}};
     }
     if (!remote) {
-      run_body(g_, i, o_, sink_, threads, dep_out, dep_state, res, digest, files, {degraded, beside});
+      run_body(g_, i, o_, sink_, threads, dep_out, dep_state, res, digest, files, mode);
       return;
     }
     result_from_json(*remote, res, digest, files);
