@@ -24,7 +24,6 @@ namespace {
 struct SimulateArgs {
   solver::SimulationConfig cfg;
   std::string tank = solver::SimulationConfig{}.tank.spec(), motion, scale_pga;
-  std::map<std::string, std::string> lists;  ///< list options by field name ("pressure_times": "2.3,2.7")
   bool count_only = false, paper_counts = false, force = false;
 };
 
@@ -112,6 +111,26 @@ void print_progress(const solver::Progress& p, double& last_print) {
   std::fflush(stderr);
 }
 
+/// --count-only: particle counts and the memory estimate, key: value lines.
+void print_estimate(const solver::SimulationConfig& c) {
+  const auto e = solver::estimate(c);
+  std::printf(
+      "liquid particles: %zu\nboundary particles: %zu\ntotal particles: %zu\nmemory estimate: %.1f MB "
+      "(%.0f bytes/particle)\nsmoothing length h: %.6g m\n",
+      e.particles.fluid, e.particles.boundary, e.particles.total(), e.bytes / 1e6, e.bytes_per_particle,
+      c.smoothing_length());
+}
+
+/// A finished (or interrupted) run, key: value lines.
+void print_summary(const solver::RunSummary& s) {
+  std::printf(
+      "status: %s\nliquid particles: %zu\nboundary particles: %zu\nsteps: %llu\nt_end_s: %.6f\n"
+      "wall_s: %.1f\neta_abs_max_m: %.4f\nroof_force_max_N: %.1f\nprobes: %s\n",
+      solver::to_string(s.status).c_str(), s.particles.fluid, s.particles.boundary,
+      static_cast<unsigned long long>(s.steps), s.t_end, s.wall_s, s.eta_abs_max_m, s.roof_force_max_N,
+      s.probes_csv.string().c_str());
+}
+
 void run_simulate(SimulateArgs& a) {
   if (a.paper_counts) {
     print_paper_counts();
@@ -119,17 +138,8 @@ void run_simulate(SimulateArgs& a) {
   }
   auto& c = a.cfg;
   c.tank = Tank::parse(a.tank);
-  for (const auto& f : solver::config_fields())
-    if (const auto* m = std::get_if<std::vector<double> solver::SimulationConfig::*>(&f.member);
-        m && !a.lists[std::string(f.name)].empty())
-      c.*(*m) = parse_list(a.lists[std::string(f.name)], f.option().c_str());
   if (a.count_only) {
-    const auto e = solver::estimate(c);
-    std::printf(
-        "liquid particles: %zu\nboundary particles: %zu\ntotal particles: %zu\nmemory estimate: %.1f MB "
-        "(%.0f bytes/particle)\nsmoothing length h: %.6g m\n",
-        e.particles.fluid, e.particles.boundary, e.particles.total(), e.bytes / 1e6, e.bytes_per_particle,
-        c.smoothing_length());
+    print_estimate(c);
     return;
   }
   if (a.motion.empty())
@@ -158,12 +168,7 @@ void run_simulate(SimulateArgs& a) {
     s = solver::run_simulation(c, progress, &interrupt_flag());
   }
   if (!c.quiet) std::fprintf(stderr, "\n");
-  std::printf(
-      "status: %s\nliquid particles: %zu\nboundary particles: %zu\nsteps: %llu\nt_end_s: %.6f\n"
-      "wall_s: %.1f\neta_abs_max_m: %.4f\nroof_force_max_N: %.1f\nprobes: %s\n",
-      solver::to_string(s.status).c_str(), s.particles.fluid, s.particles.boundary,
-      static_cast<unsigned long long>(s.steps), s.t_end, s.wall_s, s.eta_abs_max_m, s.roof_force_max_N,
-      s.probes_csv.string().c_str());
+  print_summary(s);
   if (s.status == solver::RunStatus::Interrupted) {
     std::fprintf(stderr,
                  "simulate: interrupted at t = %.3f s; checkpoint written, continue with the same command "
@@ -177,7 +182,7 @@ void run_simulate(SimulateArgs& a) {
 }  // namespace
 
 /// One option per field of SimulationConfig's table (config_fields.hpp), in its order: flags for booleans,
-/// the tank spec, the motion (with --scale-pga) and lists as text that run_simulate() reads.
+/// the tank spec and the motion (with --scale-pga) as text that run_simulate() reads, lists split at ','.
 void add_config_options(CLI::App* sub, SimulateArgs& a) {
   for (const auto& f : solver::config_fields()) {
     const std::string opt = f.option(), help(f.help);
@@ -192,7 +197,7 @@ void add_config_options(CLI::App* sub, SimulateArgs& a) {
             sub->add_option(opt, a.motion, help);
             sub->add_option("--scale-pga", a.scale_pga, "scale the record to this PGA (0.6g, 5.886, 300gal)");
           } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-            sub->add_option(opt, a.lists[std::string(f.name)], help);
+            sub->add_option(opt, a.cfg.*mem, help)->delimiter(',');
           } else {
             sub->add_option(opt, a.cfg.*mem, help)->capture_default_str();
           }

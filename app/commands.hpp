@@ -11,23 +11,6 @@
 #include "slosh/common/error.hpp"
 
 namespace slosh::app {
-/// "0.5,1,2" -> {0.5, 1, 2}; an item that is not a number, or an empty list, is an InputError naming the
-/// option.
-inline std::vector<double> parse_list(const std::string& text, const char* option) {
-  std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0')
-      throw InputError(fmt::format("{} '{}': '{}' is not a number", option, text, item));
-    out.push_back(v);
-  }
-  if (out.empty()) throw InputError(fmt::format("{}: empty list", option));
-  return out;
-}
-
 /// The process's one interrupt flag: set by the SIGINT/SIGTERM handler that InterruptScope installs,
 /// polled by the SPH solver (which then writes a checkpoint and stops) and by the study's task runner.
 std::atomic<bool>& interrupt_flag();

@@ -17,19 +17,20 @@ double count_pairs(const detail::Sim<D>& s) {
   const auto fs = detail::source(s.f), bs = detail::source(s.bd);
   double total = 0;
   std::array<std::size_t, 2 * detail::Grid<D>::kRows> rows{};
-  for (std::size_t c = 0; c < s.g.ncells; ++c) {
-    const std::size_t a0 = s.g.fstart[c], a1 = s.g.fstart[c + 1], b0 = s.g.bstart[c], b1 = s.g.bstart[c + 1];
+  for (std::size_t c = 0; c < s.grid.ncells; ++c) {
+    const std::size_t a0 = s.grid.fstart[c], a1 = s.grid.fstart[c + 1], b0 = s.grid.bstart[c],
+                      b1 = s.grid.bstart[c + 1];
     if (a0 == a1 && b0 == b1) continue;
-    s.g.rows(s.g.unlinear(c), rows);
+    s.grid.rows(s.grid.unlinear(c), rows);
     auto visit = [&](const detail::Vec<D>& xa, bool with_boundary) {
       const detail::CountOp op;
       detail::CountOp::Acc acc{};
       for (int r = 0; r < detail::Grid<D>::kRows; ++r) {
-        detail::for_range<D, true>(fs.x, s.g.fstart[rows[2 * r]], s.g.fstart[rows[2 * r + 1] + 1], xa,
+        detail::for_range<D, true>(fs.x, s.grid.fstart[rows[2 * r]], s.grid.fstart[rows[2 * r + 1] + 1], xa,
                                    s.p.rc2, op, acc);
         if (with_boundary)
-          detail::for_range<D, false>(bs.x, s.g.bstart[rows[2 * r]], s.g.bstart[rows[2 * r + 1] + 1], xa,
-                                      s.p.rc2, op, acc);
+          detail::for_range<D, false>(bs.x, s.grid.bstart[rows[2 * r]], s.grid.bstart[rows[2 * r + 1] + 1],
+                                      xa, s.p.rc2, op, acc);
       }
       for (std::size_t j = 0; j < detail::kLanes; ++j) total += static_cast<double>(acc.n[j]);
     };

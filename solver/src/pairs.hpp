@@ -239,8 +239,8 @@ template <int D, class T = double>
 struct Source {
   std::array<const T*, D> x{};
   std::array<const T*, D> v{};
-  const T *rho = nullptr, *pr = nullptr;
-  std::size_t stride = 1;     ///< of v, rho and pr
+  const T *rho = nullptr, *p_rho2 = nullptr;
+  std::size_t stride = 1;     ///< of v, rho and p_rho2
   const float* cs = nullptr;  ///< sound speed (single precision in both: it only scales the viscosity)
   std::size_t cs_stride = 1;
   const float* rec = nullptr;  ///< float records (float sources)
@@ -250,7 +250,7 @@ template <int D>
 inline Source<D> source(const Fluid<D>& f) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = f.x[d].data(), s.v[d] = f.v[d].data();
-  s.rho = f.rho.data(), s.pr = f.pr.data();
+  s.rho = f.rho.data(), s.p_rho2 = f.p_rho2.data();
   s.cs = f.rec.data() + kRecCs, s.cs_stride = kRecF;
   return s;
 }
@@ -258,7 +258,7 @@ template <int D>
 inline Source<D> source(const Boundary<D>& bd) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = bd.x[d].data(), s.v[d] = nullptr;
-  s.rho = bd.rho.data(), s.pr = bd.pr.data();
+  s.rho = bd.rho.data(), s.p_rho2 = bd.p_rho2.data();
   s.cs = bd.rec.data() + kRecCs, s.cs_stride = kRecB;
   return s;
 }
@@ -268,7 +268,7 @@ inline Source<D, float> source_f(const Fluid<D>& f) {
   Source<D, float> s;
   const float* r = f.rec.data();
   for (int d = 0; d < D; ++d) s.x[d] = f.xf[d].data(), s.v[d] = r + kRecV + d;
-  s.rho = r + kRecRho, s.pr = r + kRecPr, s.stride = kRecF;
+  s.rho = r + kRecRho, s.p_rho2 = r + kRecPRho2, s.stride = kRecF;
   s.cs = r + kRecCs, s.cs_stride = kRecF, s.rec = r;
   return s;
 }
@@ -277,7 +277,7 @@ inline Source<D, float> source_f(const Boundary<D>& bd) {
   Source<D, float> s;
   const float* r = bd.rec.data();
   for (int d = 0; d < D; ++d) s.x[d] = bd.xf[d].data(), s.v[d] = nullptr;
-  s.rho = r + kRecRho, s.pr = r + kRecPr, s.stride = kRecB;
+  s.rho = r + kRecRho, s.p_rho2 = r + kRecPRho2, s.stride = kRecB;
   s.cs = r + kRecCs, s.cs_stride = kRecB, s.rec = r;
   return s;
 }
@@ -296,9 +296,9 @@ inline Source<D, T> source_t(const Boundary<D>& bd) {
     return source(bd);
 }
 
-/// Tensile term R of Monaghan (2000) from pr = P/rho^2 (docs/solver.md: 0.01 P/rho^2 if P > 0, else 0.2
+/// Tensile term R of Monaghan (2000) from p_rho2 = P/rho^2 (docs/solver.md: 0.01 P/rho^2 if P > 0, else 0.2
 /// |P|/rho^2).
-inline double tensile_r(double pr) { return pr > 0.0 ? 0.01 * pr : -0.2 * pr; }
+inline double tensile_r(double p_rho2) { return p_rho2 > 0.0 ? 0.01 * p_rho2 : -0.2 * p_rho2; }
 
 /// The run constants the rate op needs, in its arithmetic type.
 template <class T>
@@ -326,7 +326,7 @@ struct RateOp {
   Kernel<D> ker;
   Source<D, T> src;
   std::array<T, D> va{};
-  T rhoa = 0, pra = 0, csa = 0, ra = 0;
+  T rhoa = 0, p_rho2_a = 0, csa = 0, ra = 0;
   T diffuse = 0;  ///< delta h c0 for liquid-liquid pairs, 0 otherwise
   struct Acc {
     T acc[D][kLanes] = {}, xs[D][kLanes] = {}, cont[kLanes] = {}, de[kLanes] = {}, mu[kLanes] = {};
@@ -339,12 +339,12 @@ struct RateOp {
     T vb[D];
     const std::size_t k = b * src.stride;
     for_dims<D>([&](auto d) { vb[d] = Moving ? src.v[d][k] : T(0); });
-    math<Moving>(s, j, in, dr, r2, vb, src.rho[k], src.pr[k], T(src.cs[b * src.cs_stride]));
+    math<Moving>(s, j, in, dr, r2, vb, src.rho[k], src.p_rho2[k], T(src.cs[b * src.cs_stride]));
   }
 
   template <bool Moving>
   [[gnu::always_inline]] inline void math(Acc& s, std::size_t j, bool in, const Rab<D, T> dr, T r2,
-                                          const T* vb, const T rb, const T prb, const T csb) const {
+                                          const T* vb, const T rb, const T p_rho2_b, const T csb) const {
     const T r = std::sqrt(r2);
     const T F = ker.template f_in<K>(r);
     const T W = ker.template w_in<K>(r);
@@ -361,8 +361,8 @@ struct RateOp {
     const T pi_raw = -p.alpha * (csa + csb) * muab * inv_rsum;  // -alpha c_bar mu / rho_bar
     const T pi = vr < T(0) ? pi_raw : T(0);
     const T fw = W * p.inv_wdp, f2 = fw * fw;
-    const T tens = p.tensile * f2 * f2 * (ra + (prb > T(0) ? T(0.01) * prb : T(-0.2) * prb));
-    const T pp = pra + prb;
+    const T tens = p.tensile * f2 * f2 * (ra + (p_rho2_b > T(0) ? T(0.01) * p_rho2_b : T(-0.2) * p_rho2_b));
+    const T pp = p_rho2_a + p_rho2_b;
     const T mF = m * F;
     const T coef = mF * (pp + pi + tens);
     const T lam = General ? p.nu4 * mF * r2 * inv_rsum * inv_r2e : T(0);
@@ -411,7 +411,7 @@ struct InterpOp {
     const double rb = src.rho[b];
     const double vw = in ? ker.template w_in<K>(std::sqrt(r2)) * p.mass / rb : 0.0;
     s.vol[j] += vw;
-    s.pv[j] += vw * src.pr[b] * rb * rb;
+    s.pv[j] += vw * src.p_rho2[b] * rb * rb;
   }
 };
 

@@ -19,21 +19,21 @@ inline constexpr double kFar = 1.0e10;
 /// Float records of the pair loop: liquid [rho, P/rho^2, c, 0, v (D), 0...] (8 floats), boundary the first
 /// four (Fluid::rec, Boundary::rec): a neighbour's fields share a cache line.
 inline constexpr std::size_t kRecF = 8, kRecB = 4;
-inline constexpr std::size_t kRecRho = 0, kRecPr = 1, kRecCs = 2, kRecV = 4;
+inline constexpr std::size_t kRecRho = 0, kRecPRho2 = 1, kRecCs = 2, kRecV = 4;
 
 template <int D>
 using Vec = std::array<double, D>;
 
-/// Liquid particles. x0/v0/rho0 hold the state at the start of the step (both integrators need it);
+/// Liquid particles. x_n/v_n/rho_n hold the state at the start of the step (both integrators need it);
 /// a, drho and xs (the XSPH correction: positions move with v + xs; single precision, 1e-7 of a small
 /// term) are the rates of the last evaluation;
-/// pr = P/rho^2 (per evaluation, from the equation of state); xf (relative to Grid::centre) and rec (rho, pr,
-/// the sound speed of the viscosity, v) are the single-precision mirrors of the pair loop.
+/// p_rho2 = P/rho^2 (per evaluation, from the equation of state); xf (relative to Grid::centre) and rec (rho,
+/// p_rho2, the sound speed of the viscosity, v) are the single-precision mirrors of the pair loop.
 template <int D>
 struct Fluid {
   std::size_t n = 0;
-  std::array<std::vector<double>, D> x, v, x0, v0, a, xi;  // xi: initial positions (optional)
-  std::vector<double> rho, rho0, drho, pr;
+  std::array<std::vector<double>, D> x, v, x_n, v_n, a, xi;  // xi: initial positions (optional)
+  std::vector<double> rho, rho_n, drho, p_rho2;
   std::array<std::vector<float>, D> xs, xf;
   std::vector<float> rec;  ///< kRecF floats per particle
   std::vector<std::uint32_t> id;
@@ -42,22 +42,22 @@ struct Fluid {
     const std::size_t np = count + kLanes;
     for (int d = 0; d < D; ++d) {
       x[d].assign(np, kFar);
-      for (auto* w : {&v[d], &x0[d], &v0[d], &a[d]}) w->assign(np, 0.0);
+      for (auto* w : {&v[d], &x_n[d], &v_n[d], &a[d]}) w->assign(np, 0.0);
       xs[d].assign(np, 0.0f);
       xi[d].assign(track ? np : 0, 0.0);
       xf[d].assign(np, 1.0e10f);
     }
-    for (auto* w : {&rho, &rho0, &drho, &pr}) w->assign(np, 1.0);
+    for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) w->assign(np, 1.0);
     rec.assign(np * kRecF, 1.0f);
     id.assign(np, 0);
   }
   std::size_t bytes() const {
     std::size_t b = id.capacity() * sizeof(std::uint32_t);
     for (int d = 0; d < D; ++d) {
-      for (auto* w : {&x[d], &v[d], &x0[d], &v0[d], &a[d], &xi[d]}) b += w->capacity() * sizeof(double);
+      for (auto* w : {&x[d], &v[d], &x_n[d], &v_n[d], &a[d], &xi[d]}) b += w->capacity() * sizeof(double);
       b += (xf[d].capacity() + xs[d].capacity()) * sizeof(float);
     }
-    for (auto* w : {&rho, &rho0, &drho, &pr}) b += w->capacity() * sizeof(double);
+    for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) b += w->capacity() * sizeof(double);
     b += rec.capacity() * sizeof(float);
     return b;
   }
@@ -68,7 +68,7 @@ template <int D>
 struct Boundary {
   std::size_t n = 0;
   std::array<std::vector<double>, D> x;
-  std::vector<double> rho, rho0, drho, pr;
+  std::vector<double> rho, rho_n, drho, p_rho2;
   std::array<std::vector<float>, D> xf;  ///< single-precision mirrors for the pair loop (see Fluid)
   std::vector<float> rec;                ///< kRecB floats per particle
   std::vector<std::uint8_t> type;
@@ -77,7 +77,7 @@ struct Boundary {
     n = count;
     const std::size_t np = count + kLanes;
     for (int d = 0; d < D; ++d) x[d].assign(np, kFar), xf[d].assign(np, 1.0e10f);
-    for (auto* w : {&rho, &rho0, &drho, &pr}) w->assign(np, 1.0);
+    for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) w->assign(np, 1.0);
     rec.assign(np * kRecB, 1.0f);
     type.assign(np, 0);
     id.assign(np, 0);
@@ -85,7 +85,7 @@ struct Boundary {
   std::size_t bytes() const {
     std::size_t b = type.capacity() + id.capacity() * sizeof(std::uint32_t);
     for (int d = 0; d < D; ++d) b += x[d].capacity() * sizeof(double) + xf[d].capacity() * sizeof(float);
-    for (auto* w : {&rho, &rho0, &drho, &pr}) b += w->capacity() * sizeof(double);
+    for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) b += w->capacity() * sizeof(double);
     b += rec.capacity() * sizeof(float);
     return b;
   }
@@ -103,8 +103,8 @@ struct Grid {
   std::size_t ncells = 0;
   std::vector<std::uint32_t> fstart, bstart;    ///< first particle of each cell (size ncells + 1)
   std::vector<std::uint32_t> key, perm, count;  ///< sort scratch (doubles are permuted through Fluid::drho)
-  double disp = 0.0;   ///< bound on the displacement of any liquid particle since the last sort, m
-  double disp0 = 0.0;  ///< the same for the start-of-step positions x0
+  double disp = 0.0;    ///< bound on the displacement of any liquid particle since the last sort, m
+  double disp_n = 0.0;  ///< the same for the start-of-step positions x_n
   double skin = 0.0;
 
   void setup(const Vec<D>& lower, const Vec<D>& upper, double side, double skin_) {

@@ -46,29 +46,29 @@ struct ForceBlock {
 /// liquid-wall constants (RateOp, here in double), so the probe is the reaction to the momentum equation.
 template <int D, KernelKind K>
 ForceBlock boundary_forces(const Sim<D>& s) {
-  const auto& g = s.g;
+  const auto& grid = s.grid;
   const auto& bd = s.bd;
-  const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
+  const std::size_t nblk = (grid.ncells + kCellGrain - 1) / kCellGrain;
   std::vector<ForceBlock> blocks(nblk);
   const Source<D> fs = source(s.f);
   const PairConsts<double> pw(s.p.wall_pairs_from_wall());  // as the rate loop's boundary particles
-  parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
+  parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     ForceBlock fb;
     std::array<std::size_t, 2 * Grid<D>::kRows> rows{};
     for (std::size_t c = lo; c < hi; ++c) {
-      const std::size_t b0 = g.bstart[c], b1 = g.bstart[c + 1];
+      const std::size_t b0 = grid.bstart[c], b1 = grid.bstart[c + 1];
       if (b0 == b1) continue;
-      g.rows(g.unlinear(c), rows);
+      grid.rows(grid.unlinear(c), rows);
       for (std::size_t a = b0; a < b1; ++a) {
         RateOp<D, K, double, true> op{pw, s.ker, fs};
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a];
-        op.rhoa = bd.rho[a], op.pra = bd.pr[a], op.csa = bd.rec[a * kRecB + kRecCs],
-        op.ra = tensile_r(bd.pr[a]);
+        op.rhoa = bd.rho[a], op.p_rho2_a = bd.p_rho2[a], op.csa = bd.rec[a * kRecB + kRecCs],
+        op.ra = tensile_r(bd.p_rho2[a]);
         typename RateOp<D, K, double, true>::Acc acc{};
         for (int r = 0; r < Grid<D>::kRows; ++r)
-          for_range<D, true>(fs.x, g.fstart[rows[2 * r]], g.fstart[rows[2 * r + 1] + 1], xa, s.p.rc2, op,
-                             acc);
+          for_range<D, true>(fs.x, grid.fstart[rows[2 * r]], grid.fstart[rows[2 * r + 1] + 1], xa, s.p.rc2,
+                             op, acc);
         const double fx = s.p.mass_b * lane_sum(acc.acc[0]), fz = s.p.mass_b * lane_sum(acc.acc[D - 1]);
         fb.fx += fx;
         if (bd.type[a] == kRoof) fb.fz_roof += fz;
@@ -108,8 +108,8 @@ double free_surface(const Sim<D>& s, double x) {
   double above = 0.0;
   for (int k = nk; k >= 0; --k) {
     const double z = k * dz;
-    double vol = 0.0, pr = 0.0;
-    interpolate<D>(s, line_point<D>(x, z), vol, pr);
+    double vol = 0.0, p = 0.0;
+    interpolate<D>(s, line_point<D>(x, z), vol, p);
     if (vol >= 0.5) {
       if (k == nk) return z;
       return z + dz * (vol - 0.5) / (vol - above);
@@ -191,19 +191,19 @@ ProbeRow measure(Sim<D>& s, double ag, HealthRow& health) {
 
 template <int D>
 Profile wall_pressure(const Sim<D>& s) {
-  Profile pr;
+  Profile prof;
   for (int k = 0; k < s.model.pressure_points; ++k) {
     const double z = (k + 0.5) * s.p.dx;
     double vp = 0, pp = 0, vn = 0, pn = 0;
     interpolate<D>(s, line_point<D>(s.model.pressure_x, z), vp, pp);
     interpolate<D>(s, line_point<D>(-s.model.pressure_x, z), vn, pn);
-    pr.z.push_back(z);
-    pr.p_pos.push_back(pp);
-    pr.p_neg.push_back(pn);
-    pr.frac_pos.push_back(vp);
-    pr.frac_neg.push_back(vn);
+    prof.z.push_back(z);
+    prof.p_pos.push_back(pp);
+    prof.p_neg.push_back(pn);
+    prof.frac_pos.push_back(vp);
+    prof.frac_neg.push_back(vn);
   }
-  return pr;
+  return prof;
 }
 
 template ProbeRow measure<2>(Sim<2>&, double, HealthRow&);

@@ -119,23 +119,23 @@ void Sim<D>::setup_grid() {
   // 0.05: 2.0e8 pairs/s per core both); cells of h give the scalar compaction of other CPUs 1.7x fewer
   // candidates.
   const double skin = 0.05 * p.h;
-  g.setup(lo, hi, (2.0 * p.h + skin) / Grid<D>::kReach, skin);
-  g.key.assign(std::max(f.n, bd.n) + kLanes, 0);
-  g.perm.assign(std::max(f.n, bd.n) + kLanes, 0);
+  grid.setup(lo, hi, (2.0 * p.h + skin) / Grid<D>::kReach, skin);
+  grid.key.assign(std::max(f.n, bd.n) + kLanes, 0);
+  grid.perm.assign(std::max(f.n, bd.n) + kLanes, 0);
 }
 
 template <int D>
 void Sim<D>::sort_boundary() {
   std::vector<std::uint32_t> key(bd.n), perm(bd.n);
-  std::vector<std::uint32_t> cnt(g.ncells + 1, 0);
+  std::vector<std::uint32_t> cnt(grid.ncells + 1, 0);
   for (std::size_t k = 0; k < bd.n; ++k) {
     std::array<int, D> c{};
-    for (int d = 0; d < D; ++d) c[d] = g.coord(bd.x[d][k], d);
-    key[k] = static_cast<std::uint32_t>(g.linear(c));
+    for (int d = 0; d < D; ++d) c[d] = grid.coord(bd.x[d][k], d);
+    key[k] = static_cast<std::uint32_t>(grid.linear(c));
     ++cnt[key[k] + 1];
   }
-  for (std::size_t c = 0; c < g.ncells; ++c) cnt[c + 1] += cnt[c];
-  g.bstart = cnt;
+  for (std::size_t c = 0; c < grid.ncells; ++c) cnt[c + 1] += cnt[c];
+  grid.bstart = cnt;
   for (std::size_t k = 0; k < bd.n; ++k) perm[cnt[key[k]]++] = static_cast<std::uint32_t>(k);
   Boundary<D> s;
   s.resize(bd.n);
@@ -157,15 +157,15 @@ void Sim<D>::permute(Arr& arr, double pad) {
     // Scratch: the density rates, dead whenever the liquid is sorted (both integrators recompute them
     // after a sort before using them); saves a per-particle buffer.
     auto& s = f.drho;
-    const auto* perm = g.perm.data();
+    const auto* perm = grid.perm.data();
     parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t k = lo; k < hi; ++k) s[k] = arr[perm[k]];
     });
     for (std::size_t k = f.n; k < s.size(); ++k) s[k] = pad;
     arr.swap(s);
   } else {
-    auto& s = g.key;  // cell keys are no longer needed once perm is built
-    for (std::size_t k = 0; k < f.n; ++k) s[k] = arr[g.perm[k]];
+    auto& s = grid.key;  // cell keys are no longer needed once perm is built
+    for (std::size_t k = 0; k < f.n; ++k) s[k] = arr[grid.perm[k]];
     arr.swap(s);
   }
 }
@@ -176,65 +176,65 @@ void Sim<D>::sort_fluid(bool mid_step) {
   std::size_t bad = n;
   for (std::size_t i = 0; i < n; ++i) {
     std::array<int, D> c{};
-    for (int d = 0; d < D; ++d) c[d] = g.coord(f.x[d][i], d);
-    if (!g.interior(c)) {
+    for (int d = 0; d < D; ++d) c[d] = grid.coord(f.x[d][i], d);
+    if (!grid.interior(c)) {
       bad = i;
       break;
     }
-    g.key[i] = static_cast<std::uint32_t>(g.linear(c));
+    grid.key[i] = static_cast<std::uint32_t>(grid.linear(c));
   }
   if (bad < n)
     throw NumericalError(
         fmt::format("t = {:.6f} s: liquid particle {} left the tank (position x = {:.4g} m, "
                     "z = {:.4g} m): the run went unstable",
                     t, f.id[bad], f.x[0][bad], f.x[D - 1][bad]));
-  auto& cnt = g.count;
+  auto& cnt = grid.count;
   std::fill(cnt.begin(), cnt.end(), 0u);
-  for (std::size_t i = 0; i < n; ++i) ++cnt[g.key[i] + 1];
-  for (std::size_t c = 0; c < g.ncells; ++c) cnt[c + 1] += cnt[c];
-  std::copy(cnt.begin(), cnt.end(), g.fstart.begin());
-  for (std::size_t i = 0; i < n; ++i) g.perm[cnt[g.key[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) ++cnt[grid.key[i] + 1];
+  for (std::size_t c = 0; c < grid.ncells; ++c) cnt[c + 1] += cnt[c];
+  std::copy(cnt.begin(), cnt.end(), grid.fstart.begin());
+  for (std::size_t i = 0; i < n; ++i) grid.perm[cnt[grid.key[i]]++] = static_cast<std::uint32_t>(i);
   for (int d = 0; d < D; ++d) {
     permute(f.x[d], kFar);
     permute(f.v[d], 0.0);
     if (cfg.track_displacement) permute(f.xi[d], 0.0);
-    if (mid_step) permute(f.x0[d], 0.0), permute(f.v0[d], 0.0);
+    if (mid_step) permute(f.x_n[d], 0.0), permute(f.v_n[d], 0.0);
   }
   permute(f.rho, 1.0);
-  if (mid_step) permute(f.rho0, 1.0);
+  if (mid_step) permute(f.rho_n, 1.0);
   permute(f.id, 0.0);
-  g.disp0 = mid_step ? g.disp : 0.0;
-  g.disp = g.disp0;
+  grid.disp_n = mid_step ? grid.disp : 0.0;
+  grid.disp = grid.disp_n;
 }
 
 template <int D>
 void Sim<D>::equation_of_state() {
   const double c0 = p.c0, inv_rho0 = 1.0 / p.rho0;
   const bool local = p.local_c;
-  auto eos = [&](double rho, double& pr, float* rec) {
-    pr = pressure(rho) / (rho * rho);
+  auto eos = [&](double rho, double& p_rho2, float* rec) {
+    p_rho2 = pressure(rho) / (rho * rho);
     // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2) = c0 (rho/rho0)^3 for gamma = 7 (SPHysics).
     const double r = rho * inv_rho0;
     const double cs =
         local ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0;
-    rec[kRecRho] = static_cast<float>(rho), rec[kRecPr] = static_cast<float>(pr);
+    rec[kRecRho] = static_cast<float>(rho), rec[kRecPRho2] = static_cast<float>(p_rho2);
     rec[kRecCs] = static_cast<float>(cs), rec[3] = 0.0f;
   };
   // The single-precision mirrors of the pair loop are refreshed here, before every rate evaluation.
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
       float* rec = f.rec.data() + i * kRecF;
-      eos(f.rho[i], f.pr[i], rec);
+      eos(f.rho[i], f.p_rho2[i], rec);
       for (std::size_t k = kRecV; k < kRecF; ++k) rec[k] = 0.0f;
       for (int d = 0; d < D; ++d)
         rec[kRecV + d] = static_cast<float>(f.v[d][i]),
-                    f.xf[d][i] = static_cast<float>(f.x[d][i] - g.centre[d]);
+                    f.xf[d][i] = static_cast<float>(f.x[d][i] - grid.centre[d]);
     }
   });
   parallel_for(bd.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
-      eos(bd.rho[i], bd.pr[i], bd.rec.data() + i * kRecB);
-      for (int d = 0; d < D; ++d) bd.xf[d][i] = static_cast<float>(bd.x[d][i] - g.centre[d]);
+      eos(bd.rho[i], bd.p_rho2[i], bd.rec.data() + i * kRecB);
+      for (int d = 0; d < D; ++d) bd.xf[d][i] = static_cast<float>(bd.x[d][i] - grid.centre[d]);
     }
   });
 }

@@ -66,7 +66,7 @@ class Sim {
   Kernel<D> ker;
   Fluid<D> f;
   Boundary<D> bd;
-  Grid<D> g;
+  Grid<D> grid;
   std::vector<EvalStats> blocks;
   EvalStats last;  ///< stats of the last evaluation
 
@@ -77,9 +77,9 @@ class Sim {
   void sort_fluid(bool mid_step);
   /// Re-sort if any particle may have moved more than skin/2 since the last sort.
   void ensure_grid(bool mid_step) {
-    if (2.0 * g.disp > g.skin) sort_fluid(mid_step);
+    if (2.0 * grid.disp > grid.skin) sort_fluid(mid_step);
   }
-  /// Equation of state: pr = P/rho^2, cs for liquid and boundary.
+  /// Equation of state: p_rho2 = P/rho^2, cs for liquid and boundary.
   void equation_of_state();
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
@@ -89,7 +89,7 @@ class Sim {
   double cfl_dt() const;
   /// Throws NumericalError if the state is unhealthy (NaN, escaped particle, density out of range long).
   void check_health();
-  std::size_t memory_bytes() const { return f.bytes() + bd.bytes() + g.bytes(); }
+  std::size_t memory_bytes() const { return f.bytes() + bd.bytes() + grid.bytes(); }
   double pressure(double rho) const;
 
   template <class Fn>
@@ -114,11 +114,11 @@ template <int D>
 template <class Fn>
 void Sim<D>::for_each_fluid_neighbour_row(const Vec<D>& x, Fn&& fn) const {
   std::array<int, D> c{};
-  for (int d = 0; d < D; ++d) c[d] = g.coord(x[d], d);
-  if (!g.interior(c)) return;
+  for (int d = 0; d < D; ++d) c[d] = grid.coord(x[d], d);
+  if (!grid.interior(c)) return;
   std::array<std::size_t, 2 * Grid<D>::kRows> rows{};
-  g.rows(c, rows);
-  for (int r = 0; r < Grid<D>::kRows; ++r) fn(g.fstart[rows[2 * r]], g.fstart[rows[2 * r + 1] + 1]);
+  grid.rows(c, rows);
+  for (int r = 0; r < Grid<D>::kRows; ++r) fn(grid.fstart[rows[2 * r]], grid.fstart[rows[2 * r + 1] + 1]);
 }
 
 }  // namespace slosh::solver::detail

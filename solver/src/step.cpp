@@ -16,12 +16,12 @@ using Rows = std::array<std::size_t, 2 * Grid<D>::kRows>;
 /// (Cutting the rows per particle to the sphere of reach halves the candidates but measured 15 % slower:
 /// short ranges.)
 template <int D, bool Moving, class P, class Op, class Acc>
-[[gnu::always_inline]] inline void gather(const Grid<D>& g, const Rows<D>& rows,
+[[gnu::always_inline]] inline void gather(const Grid<D>& grid, const Rows<D>& rows,
                                           const std::vector<std::uint32_t>& start,
                                           const std::array<const P*, D>& xb, const std::array<P, D>& xa,
                                           P rc2, const Op& op, Acc& acc, bool avx512 = false) {
   Rows<D> rg;
-  g.ranges(rows, start, rg);
+  grid.ranges(rows, start, rg);
   for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, avx512);
 }
 
@@ -44,7 +44,7 @@ template <int D, KernelKind K, class T, bool General, bool Moving>
   RateOp<D, K, T, General> op{pc, ker, fs};
   const std::size_t k = a * own.stride;
   for (int d = 0; d < D; ++d) xa[d] = own.x[d][a], op.va[d] = Moving ? own.v[d][k] : T(0);
-  op.rhoa = own.rho[k], op.pra = own.pr[k], op.csa = T(own.cs[a * own.cs_stride]);
+  op.rhoa = own.rho[k], op.p_rho2_a = own.p_rho2[k], op.csa = T(own.cs[a * own.cs_stride]);
   op.ra = T(tensile_r(pr_a));
   return op;
 }
@@ -53,7 +53,7 @@ template <int D, KernelKind K, class T, bool General, bool Moving>
 template <int D, KernelKind K, class T, bool General>
 SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::size_t hi) {
   const Params& p = sim.p;
-  const Grid<D>& g = sim.g;
+  const Grid<D>& grid = sim.grid;
   Fluid<D>& f = sim.f;
   Boundary<D>& bd = sim.bd;
   const Source<D, T> fs = source_t<D, T>(f), bs = source_t<D, T>(bd);
@@ -63,17 +63,18 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   EvalStats st;
   Rows<D> rows{};
   for (std::size_t c = lo; c < hi; ++c) {
-    const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1], b0 = g.bstart[c], b1 = g.bstart[c + 1];
+    const std::size_t a0 = grid.fstart[c], a1 = grid.fstart[c + 1], b0 = grid.bstart[c],
+                      b1 = grid.bstart[c + 1];
     if (a0 == a1 && b0 == b1) continue;
-    g.rows(g.unlinear(c), rows);
+    grid.rows(grid.unlinear(c), rows);
     for (std::size_t a = a0; a < a1; ++a) {
       std::array<T, D> xa;
-      auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.pr[a], xa);
+      auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.p_rho2[a], xa);
       op.diffuse = T(p.delta_hc0);
       typename RateOp<D, K, T, General>::Acc s{};
-      gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
+      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, avx512);
       op.src = bs, op.p = pc_wall;
-      gather<D, false>(g, rows, g.bstart, bs.x, xa, rc2, op, s, avx512);
+      gather<D, false>(grid, rows, grid.bstart, bs.x, xa, rc2, op, s, avx512);
       // Body forces in the tank frame: gravity and f_frame = -a_g along x (docs/solver.md, Excitation).
       double amag = 0.0, umag = 0.0, check = 0.0;
       for (int d = 0; d < D; ++d) {
@@ -100,9 +101,9 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     // the liquid's acceleration from these pairs (momentum-consistent probes, docs/solver.md section 3).
     for (std::size_t a = b0; a < b1; ++a) {
       std::array<T, D> xa;
-      const auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.pr[a], xa);
+      const auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.p_rho2[a], xa);
       typename RateOp<D, K, T, General>::Acc s{};
-      gather<D, true>(g, rows, g.fstart, fs.x, xa, rc2, op, s, avx512);
+      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, avx512);
       bd.drho[a] = lane_sum(s.cont);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
       st.wall_fx += p.mass_b * lane_sum(s.acc[0]);
@@ -117,12 +118,12 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
 template <int D>
 template <KernelKind K>
 EvalStats Sim<D>::evaluate_k(double ag) {
-  const std::size_t nblk = (g.ncells + kCellGrain - 1) / kCellGrain;
+  const std::size_t nblk = (grid.ncells + kCellGrain - 1) / kCellGrain;
   blocks.assign(nblk, EvalStats{});
   const bool single = cfg.precision == "single";
   // The float loop without the laminar and diffusion terms where they are off; double keeps one version.
   const bool general = p.nu4 != 0.0 || p.delta_hc0 != 0.0;
-  parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
+  parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     blocks[lo / kCellGrain] = !single   ? rate_cells<D, K, double, true>(*this, ag, lo, hi)
                               : general ? rate_cells<D, K, float, true>(*this, ag, lo, hi)
                                         : rate_cells<D, K, float, false>(*this, ag, lo, hi);
@@ -157,20 +158,20 @@ void Sim<D>::shepard_k() {
   // rho_a <- sum m W / sum (m/rho) W over all neighbours, self included (Shepard filter); liquid only.
   const Source<D> fs = source(f), bs = source(bd);
   auto& out = f.drho;  // scratch: the rates are recomputed before they are used
-  parallel_for(g.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
+  parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     Rows<D> rows{};
     for (std::size_t c = lo; c < hi; ++c) {
-      const std::size_t a0 = g.fstart[c], a1 = g.fstart[c + 1];
+      const std::size_t a0 = grid.fstart[c], a1 = grid.fstart[c + 1];
       if (a0 == a1) continue;
-      g.rows(g.unlinear(c), rows);
+      grid.rows(grid.unlinear(c), rows);
       for (std::size_t a = a0; a < a1; ++a) {
         ShepardOp<D, K> op{p, ker, fs};
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = f.x[d][a];
         typename ShepardOp<D, K>::Acc s{};
-        gather<D, true>(g, rows, g.fstart, fs.x, xa, p.rc2, op, s);
+        gather<D, true>(grid, rows, grid.fstart, fs.x, xa, p.rc2, op, s);
         op.src = bs, op.p.mass = p.mass_b;
-        gather<D, false>(g, rows, g.bstart, bs.x, xa, p.rc2, op, s);
+        gather<D, false>(grid, rows, grid.bstart, bs.x, xa, p.rc2, op, s);
         out[a] = lane_sum(s.num) / lane_sum(s.den);
       }
     }
@@ -189,23 +190,23 @@ void Sim<D>::shepard() {
 template <int D>
 void Sim<D>::update(double hdt, double max_u, bool rates_at_start) {
   // phi = phi0 + hdt * rate (both predictor-corrector stages and the symplectic half step). The position
-  // rate is v + xs with v of the evaluation: the start-of-step v0 (rates_at_start) or the current v.
+  // rate is v + xs with v of the evaluation: the start-of-step v_n (rates_at_start) or the current v.
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (int d = 0; d < D; ++d) {
-      const double *x0 = f.x0[d].data(), *v0 = f.v0[d].data(), *a = f.a[d].data();
-      const double* ve = rates_at_start ? v0 : f.v[d].data();
+      const double *x_n = f.x_n[d].data(), *v_n = f.v_n[d].data(), *a = f.a[d].data();
+      const double* ve = rates_at_start ? v_n : f.v[d].data();
       const float* xs = f.xs[d].data();
       double *x = f.x[d].data(), *v = f.v[d].data();
       for (std::size_t i = lo; i < hi; ++i) {
-        x[i] = x0[i] + hdt * (ve[i] + static_cast<double>(xs[i]));
-        v[i] = v0[i] + hdt * a[i];
+        x[i] = x_n[i] + hdt * (ve[i] + static_cast<double>(xs[i]));
+        v[i] = v_n[i] + hdt * a[i];
       }
     }
-    for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho0[i] + hdt * f.drho[i];
+    for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho_n[i] + hdt * f.drho[i];
   });
   // Boundary density clamped at rho >= rho0 after each update (SPHysics, DualSPHysics).
-  for (std::size_t i = 0; i < bd.n; ++i) bd.rho[i] = std::max(p.rho0, bd.rho0[i] + hdt * bd.drho[i]);
-  g.disp = g.disp0 + hdt * max_u;
+  for (std::size_t i = 0; i < bd.n; ++i) bd.rho[i] = std::max(p.rho0, bd.rho_n[i] + hdt * bd.drho[i]);
+  grid.disp = grid.disp_n + hdt * max_u;
 }
 
 template <int D>
@@ -216,10 +217,10 @@ void Sim<D>::begin_step() {
 
 template <int D>
 void Sim<D>::save_start() {
-  // The state at n moves to x0/v0/rho0 (swap, no copy); the stage updates write x, v, rho from it.
-  for (int d = 0; d < D; ++d) f.x[d].swap(f.x0[d]), f.v[d].swap(f.v0[d]);
-  f.rho.swap(f.rho0);
-  bd.rho.swap(bd.rho0);
+  // The state at n moves to x_n/v_n/rho_n (swap, no copy); the stage updates write x, v, rho from it.
+  for (int d = 0; d < D; ++d) f.x[d].swap(f.x_n[d]), f.v[d].swap(f.v_n[d]);
+  f.rho.swap(f.rho_n);
+  bd.rho.swap(bd.rho_n);
 }
 
 template <int D>
@@ -243,19 +244,19 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
       for (std::size_t i = lo; i < hi; ++i) {
         for (int d = 0; d < D; ++d) {
           const double xs = static_cast<double>(f.xs[d][i]);
-          const double vn = f.v0[d][i] + h * f.a[d][i];
+          const double vn = f.v_n[d][i] + h * f.a[d][i];
           f.x[d][i] += 0.5 * h * (vn + xs);
           f.v[d][i] = vn;
         }
         const double eps = -f.drho[i] / f.rho[i] * h;
-        f.rho[i] = f.rho0[i] * (2.0 - eps) / (2.0 + eps);
+        f.rho[i] = f.rho_n[i] * (2.0 - eps) / (2.0 + eps);
       }
     });
     for (std::size_t i = 0; i < bd.n; ++i) {
       const double eps = -bd.drho[i] / bd.rho[i] * h;
-      bd.rho[i] = std::max(p.rho0, bd.rho0[i] * (2.0 - eps) / (2.0 + eps));
+      bd.rho[i] = std::max(p.rho0, bd.rho_n[i] * (2.0 - eps) / (2.0 + eps));
     }
-    g.disp = g.disp0 + 0.5 * h * s1.max_u + 0.5 * h * (s2.max_u + h * s2.max_acc);
+    grid.disp = grid.disp_n + 0.5 * h * s1.max_u + 0.5 * h * (s2.max_u + h * s2.max_acc);
   }
   last = s2;
   thermal += h * s2.de;

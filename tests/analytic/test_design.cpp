@@ -9,6 +9,7 @@
 
 #include "slosh/analytic/design.hpp"
 #include "slosh/analytic/modal.hpp"
+#include "temp_files.hpp"
 
 using namespace slosh;
 using namespace slosh::analytic;
@@ -87,7 +88,7 @@ TEST_CASE("spectral source from a record: step input gives PSA = 2 a0 (undamped)
 }
 
 TEST_CASE("spectrum CSV: reads the rows of one damping, names the file on errors") {
-  const auto dir = std::filesystem::temp_directory_path() / ("slosh_an_" + std::to_string(::getpid()));
+  const auto dir = slosh::test::fresh_path("an");
   std::filesystem::create_directories(dir);
   const auto good = dir / "s.csv", bad = dir / "b.csv";
   {

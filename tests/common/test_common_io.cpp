@@ -10,6 +10,7 @@
 
 #include "slosh/common/io.hpp"
 #include "slosh/common/parallel.hpp"
+#include "temp_files.hpp"
 
 TEST_CASE("split_lines: LF, CRLF, CR CR LF and lone CR") {
   using slosh::split_lines;
@@ -22,7 +23,7 @@ TEST_CASE("split_lines: LF, CRLF, CR CR LF and lone CR") {
 
 TEST_CASE("write_file_atomic: a failing writer leaves the old file intact") {
   namespace fs = std::filesystem;
-  const fs::path p = fs::temp_directory_path() / "slosh_atomic_test.txt";
+  const fs::path p = slosh::test::fresh_path("atomic-test.txt");
   slosh::write_text_atomic(p, "good\n");
   CHECK_THROWS(slosh::write_file_atomic(p, [](std::ostream&) { throw slosh::IoError("boom"); }));
   CHECK(slosh::read_text_file(p) == "good\n");
@@ -66,7 +67,7 @@ TEST_CASE("parallel_for: the same blocks, each index once, for 1, 2, 3 and 8 thr
 TEST_CASE(
     "write_file_atomic: a folder as the target is a clear error, and a throwing writer leaves no temp") {
   namespace fs = std::filesystem;
-  const fs::path d = fs::temp_directory_path() / ("slosh_atomic_dir_" + std::to_string(::getpid()));
+  const fs::path d = slosh::test::fresh_path("atomic-dir");
   fs::create_directories(d);
   try {
     slosh::write_text_atomic(d.string() + "/", "x");

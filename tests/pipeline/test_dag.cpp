@@ -15,6 +15,7 @@
 
 #include "slosh/common/io.hpp"
 #include "slosh/pipeline/dag.hpp"
+#include "temp_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace slosh::pipeline;
@@ -22,8 +23,7 @@ using namespace slosh::pipeline;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("slosh-dag-{}-{}", name, ::getpid());
-  fs::remove_all(d);
+  const auto d = slosh::test::fresh_path("dag-" + name);
   fs::create_directories(d);
   return d;
 }
@@ -75,15 +75,14 @@ TEST_CASE("fnv1a64 and canonical JSON are stable") {
   CHECK(fnv1a64_hex("a") == "af63dc4c8601ec8c");
   CHECK(fnv1a64_hex("foobar") == "85944171f73967e8");
   // A file's hash, read in blocks, is that of its bytes: across a 64 KiB block boundary too.
-  const auto dir = std::filesystem::temp_directory_path() / ("slosh-fnv-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const slosh::test::TempDir dir("fnv");
   slosh::write_text_atomic(dir / "a", "foobar");
   CHECK(file_fnv1a64_hex(dir / "a") == std::optional<std::string>("85944171f73967e8"));
   const std::string big(70000, 'x');
   slosh::write_text_atomic(dir / "big", big);
   CHECK(file_fnv1a64_hex(dir / "big") == std::optional<std::string>(fnv1a64_hex(big)));
   CHECK(file_fnv1a64_hex(dir / "missing") == std::nullopt);
-  std::filesystem::remove_all(dir);
+  CHECK(file_fnv1a64_hex(dir.path) == std::nullopt);  // a folder is no file
   // Key order does not change the canonical text (and thus the hash).
   json a = {{"b", 1}, {"a", {{"y", 2.5}, {"x", "s"}}}};
   json b = json::parse(R"({"a":{"x":"s","y":2.5},"b":1})");

@@ -9,12 +9,14 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include <doctest/doctest.h>
 
 #include "slosh/common/io.hpp"
 #include "slosh/pipeline/dag.hpp"
+#include "temp_files.hpp"
 
 namespace fs = std::filesystem;
 using namespace slosh::pipeline;
@@ -22,8 +24,7 @@ using namespace slosh::pipeline;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / fmt::format("slosh-dagsh-{}-{}", name, ::getpid());
-  fs::remove_all(d);
+  const auto d = slosh::test::fresh_path("dagsh-" + name);
   fs::create_directories(d);
   return d;
 }
@@ -208,6 +209,41 @@ TEST_CASE("run_elsewhere: a task lost elsewhere fails, its dependants are skippe
   CHECK(s.at("compare").status == TaskStatus::Skipped);
   CHECK(s.at("other").status == TaskStatus::Done);
   CHECK_FALSE(fs::exists(out / ".tasks" / "sph.json"));  // failed: no stamp, the next run retries it
+  fs::remove_all(out);
+}
+
+TEST_CASE("run_elsewhere: a degraded heavy task runs here, never elsewhere, and writes no stamp") {
+  // Only this process knows that the task writes beside intact good outputs (dag.hpp "Degraded runs").
+  const auto out = fresh_dir("degraded-here");
+  auto build = [](bool fail) {
+    TaskGraph g;
+    Task motion;
+    motion.id = "motion";
+    motion.kind = "dummy";
+    motion.inputs = {{"fail", fail}};
+    motion.run = [fail](Context&) -> json {
+      if (fail) throw std::runtime_error("record unreadable");
+      return json{{"value", "motion"}};
+    };
+    g.add(motion);
+    Task sph = logged("sph", {"motion"}, 0, true);
+    sph.runs_after_failure = true;
+    g.add(sph);
+    return g;
+  };
+  OtherProcessExecutor ex(build(false), out);
+  RunOptions o;
+  o.out_dir = out;
+  auto s = run_graph(build(false), ex, o);  // good: the heavy task goes elsewhere
+  REQUIRE(s.ok());
+  CHECK(ex.calls == 1);
+  OtherProcessExecutor ex2(build(true), out);
+  s = run_graph(build(true), ex2, o);
+  CHECK(s.at("motion").status == TaskStatus::Failed);
+  CHECK(s.at("sph").status == TaskStatus::Done);
+  CHECK(s.at("sph").outputs.value("degraded", false));
+  CHECK(s.at("sph").outputs.value("beside", false));  // beside the good sph.txt of the first run
+  CHECK(ex2.calls == 0);
   fs::remove_all(out);
 }
 

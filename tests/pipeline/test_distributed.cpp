@@ -19,6 +19,7 @@
 
 #include "skip.hpp"
 #include "slosh/common/io.hpp"
+#include "temp_files.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -29,11 +30,7 @@ constexpr bool kMpi = SLOSH_TEST_WITH_MPI != 0;
 const fs::path kRef = SLOSH_TEST_REF;
 const std::string kThree = std::string("'") + SLOSH_TEST_DATA + "/three-cases.toml' --preset tests";
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("slosh-dist-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return slosh::test::fresh_path("dist-" + name); }
 
 std::string slosh_cmd(const std::string& args) { return std::string("'") + SLOSH_BIN + "' " + args; }
 

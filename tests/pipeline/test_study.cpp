@@ -4,6 +4,7 @@
 #include "shared_data.hpp"
 #include "slosh/common/error.hpp"
 #include "slosh/pipeline/study.hpp"
+#include "study_error.hpp"
 
 using namespace slosh::pipeline;
 
@@ -29,14 +30,7 @@ fallback = { synth = { magnitude = 6.9, distance_km = 10, seed = 7 } }
 dx = 0.2
 )";
 
-std::string error_of(const std::string& text, const StudyOptions& o = {}) {
-  try {
-    parse_study_text(text, "s.toml", o);
-  } catch (const slosh::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using slosh::test::study_error;
 
 }  // namespace
 
@@ -95,25 +89,26 @@ window = 1.5
 TEST_CASE("study errors name the file, line and key") {
   auto with = [](const std::string& extra) { return std::string(kMinimal) + extra; };
   // kMinimal is 18 lines (the first empty), so appended text starts at line 19.
-  CHECK(error_of(with("dxx = 1\n")) == "s.toml:19: unknown key 'dxx' in [solver]");
-  CHECK(error_of(with("[solverx]\na = 1\n")).find("s.toml:19: unknown key 'solverx'") == 0);
-  CHECK(error_of(with("cfl = \"big\"\n")) == "s.toml:19: solver.cfl: expected a number, got a string");
-  CHECK(error_of(with("[analytic]\nmodes = 2.5\n")) == "s.toml:20: analytic.modes: expected an integer");
-  CHECK(error_of(with("[[motion]]\nname = \"x\"\nsynth = { magnitude = 6, distance = 3 }\n"))
+  CHECK(study_error(with("dxx = 1\n")) == "s.toml:19: unknown key 'dxx' in [solver]");
+  CHECK(study_error(with("[solverx]\na = 1\n")).find("s.toml:19: unknown key 'solverx'") == 0);
+  CHECK(study_error(with("cfl = \"big\"\n")) == "s.toml:19: solver.cfl: expected a number, got a string");
+  CHECK(study_error(with("[analytic]\nmodes = 2.5\n")) == "s.toml:20: analytic.modes: expected an integer");
+  CHECK(study_error(with("[[motion]]\nname = \"x\"\nsynth = { magnitude = 6, distance = 3 }\n"))
             .find("s.toml:21: motion.synth: unknown key 'distance' in synth") == 0);
-  CHECK(error_of(with("[[motion]]\nname = \"y\"\nfiel = \"a\"\n"))
+  CHECK(study_error(with("[[motion]]\nname = \"y\"\nfiel = \"a\"\n"))
             .find("s.toml:21: unknown key 'fiel' in [[motion]]") == 0);
-  CHECK(error_of("[[tank]]\nname = \"t\"\nspec = \"box:L=3\"\n").find("s.toml:3: tank.spec: tank spec") == 0);
-  CHECK(error_of("a = [1,\n").find("s.toml:") == 0);  // TOML syntax error with its position
+  CHECK(study_error("[[tank]]\nname = \"t\"\nspec = \"box:L=3\"\n").find("s.toml:3: tank.spec: tank spec") ==
+        0);
+  CHECK(study_error("a = [1,\n").find("s.toml:") == 0);  // TOML syntax error with its position
   // Values checked by validate() name the key.
-  CHECK(error_of(with("[processing]\nbaseline = \"cubic\"\n")).find("processing.baseline") !=
+  CHECK(study_error(with("[processing]\nbaseline = \"cubic\"\n")).find("processing.baseline") !=
         std::string::npos);
-  CHECK(error_of(std::string(kMinimal), {.overrides = {"fills.cases=[3.5]"}}).find("above the roof") !=
+  CHECK(study_error(std::string(kMinimal), {.overrides = {"fills.cases=[3.5]"}}).find("above the roof") !=
         std::string::npos);
-  CHECK(error_of(kMinimal, {.overrides = {"solver.dxx=1"}}).find("unknown setting 'solver.dxx'") !=
+  CHECK(study_error(kMinimal, {.overrides = {"solver.dxx=1"}}).find("unknown setting 'solver.dxx'") !=
         std::string::npos);
-  CHECK(error_of(kMinimal, {.overrides = {"solver.dx"}}).find("not KEY=VALUE") != std::string::npos);
-  CHECK(error_of(kMinimal, {.preset = "nope"}).find("unknown preset 'nope'") != std::string::npos);
-  CHECK(error_of(kMinimal, {.overrides = {"motion.kobe.synth.magnitude=6"}}).find("exactly one of file") !=
+  CHECK(study_error(kMinimal, {.overrides = {"solver.dx"}}).find("not KEY=VALUE") != std::string::npos);
+  CHECK(study_error(kMinimal, {.preset = "nope"}).find("unknown preset 'nope'") != std::string::npos);
+  CHECK(study_error(kMinimal, {.overrides = {"motion.kobe.synth.magnitude=6"}}).find("exactly one of file") !=
         std::string::npos);
 }

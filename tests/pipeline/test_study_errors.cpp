@@ -7,38 +7,16 @@
 
 #include "slosh/common/error.hpp"
 #include "slosh/pipeline/study.hpp"
+#include "study_error.hpp"
+#include "study_text.hpp"
 
 using namespace slosh::pipeline;
 
 namespace {
 
-// Line numbers below count from the first line of this text.
-const char* kStudy = R"([study]
-name = "t"
-[[tank]]
-name = "rect"
-spec = "box:L=3,B=3,H=3"
-[fills]
-cases = [2.0]
-[[motion]]
-name = "m"
-synth = { magnitude = 6.0, distance_km = 10, seed = 1 }
-[solver]
-dx = 0.1
-)";
+const std::string& kStudy = slosh::test::kSmallStudy;  // line numbers below count from its first
 
-std::string error_of(const std::string& text, const StudyOptions& o = {}) {
-  try {
-    parse_study_text(text, "s.toml", o);
-  } catch (const slosh::InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  return s.replace(s.find(from), from.size(), to);
-}
+using slosh::test::study_error;
 
 bool applied_has(const Study& s, const std::string& text) {
   for (const auto& a : s.applied)
@@ -49,22 +27,23 @@ bool applied_has(const Study& s, const std::string& text) {
 }  // namespace
 
 TEST_CASE("study: semantic errors found after parsing name the file, line and key") {
-  CHECK(error_of(replace(kStudy, "cases = [2.0]", "cases = [2.0, -2]")) ==
+  CHECK(study_error(slosh::test::with(kStudy, "cases = [2.0]", "cases = [2.0, -2]")) ==
         "s.toml:7: fills.cases[1]: fill depth -2 m must be positive (tank 'rect', line 3)");
-  CHECK(error_of(replace(kStudy, "cases = [2.0]", "cases = [2.0, 2.0]")) ==
+  CHECK(study_error(slosh::test::with(kStudy, "cases = [2.0]", "cases = [2.0, 2.0]")) ==
         "s.toml:7: fills.cases: 2 m and 2 m are both 67 % of tank 'rect' (each fill must be a different "
         "percent: it "
         "names the case)");
-  CHECK(error_of(replace(kStudy, "cases = [2.0]", "cases = [2.0, 2.001]")).find("both 67 % of tank 'rect'") !=
-        std::string::npos);
-  CHECK(error_of(replace(kStudy, "dx = 0.1", "dx = 0.0")) == "s.toml:12: solver.dx: must be positive (m)");
-  CHECK(error_of(std::string(kStudy) + "[processing]\nspectrum_periods = \"abc\"\n") ==
+  CHECK(study_error(slosh::test::with(kStudy, "cases = [2.0]", "cases = [2.0, 2.001]"))
+            .find("both 67 % of tank 'rect'") != std::string::npos);
+  CHECK(study_error(slosh::test::with(kStudy, "dx = 0.1", "dx = 0.0")) ==
+        "s.toml:12: solver.dx: must be positive (m)");
+  CHECK(study_error(std::string(kStudy) + "[processing]\nspectrum_periods = \"abc\"\n") ==
         "s.toml:14: processing.spectrum_periods: --periods abc: 'abc' is not a number");
-  CHECK(error_of(std::string(kStudy) + "[processing]\nscale_pga = \"-1g\"\n") ==
+  CHECK(study_error(std::string(kStudy) + "[processing]\nscale_pga = \"-1g\"\n") ==
         "s.toml:14: processing.scale_pga: must be positive or \"none\"");
-  CHECK(error_of(std::string(kStudy) + "[[tank]]\nname = \"rect\"\nspec = \"box:L=2,B=2,H=3\"\n") ==
+  CHECK(study_error(std::string(kStudy) + "[[tank]]\nname = \"rect\"\nspec = \"box:L=2,B=2,H=3\"\n") ==
         "s.toml:13: [[tank]] 'rect': name given twice");
-  CHECK(error_of(kStudy, {.overrides = {"solver.dx=-1"}}) == "--set: solver.dx: must be positive (m)");
+  CHECK(study_error(kStudy, {.overrides = {"solver.dx=-1"}}) == "--set: solver.dx: must be positive (m)");
 }
 
 TEST_CASE("study: a study file's value wins over the default preset, --preset wins over the file") {
@@ -81,12 +60,12 @@ TEST_CASE("study: a study file's value wins over the default preset, --preset wi
   CHECK(given.at_key("solver.dx") == "preset quick: solver.dx");
 
   // An invalid file value is reported even when the given preset would replace it.
-  CHECK(error_of(replace(kStudy, "dx = 0.1", "dx = 0.0"), {.preset = "quick"}) ==
+  CHECK(study_error(slosh::test::with(kStudy, "dx = 0.1", "dx = 0.0"), {.preset = "quick"}) ==
         "s.toml:12: solver.dx: must be positive (m)");
 }
 
 TEST_CASE("study: a --set value that is not valid UTF-8 is an input error (found by fuzz_study)") {
-  CHECK(error_of(kStudy, {.overrides = {"study.title=caf\xe9"}}) ==
+  CHECK(study_error(kStudy, {.overrides = {"study.title=caf\xe9"}}) ==
         "--set: study.title: the value is not valid UTF-8 text");
   CHECK(parse_study_text(kStudy, "s.toml", {.overrides = {"study.title=caf\xc3\xa9"}}).title ==
         "caf\xc3\xa9");

@@ -13,17 +13,14 @@
 #include "run_slosh.hpp"
 #include "shared_data.hpp"
 #include "slosh/common/io.hpp"
+#include "temp_files.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("slosh-study-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return slosh::test::fresh_path("study-" + name); }
 
 /// Runs the slosh binary with `args`; stderr goes to `err` (stdout beside it). Returns the exit status.
 int run_slosh(const std::string& args, const fs::path& err) {

@@ -4,6 +4,7 @@
 # (about a minute in all).
 add_library(slosh_reliability_catalogue STATIC catalogue.cpp)
 target_link_libraries(slosh_reliability_catalogue PUBLIC slosh::common PRIVATE slosh::warnings)
+target_include_directories(slosh_reliability_catalogue PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 foreach(t catalogue scenarios)
   if(t STREQUAL catalogue)
     set(label unit)

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "slosh/common/io.hpp"
+#include "study_text.hpp"
 
 namespace slosh::test {
 namespace fs = std::filesystem;
@@ -61,26 +62,8 @@ plots = false
 
 namespace {
 
-// Line numbers in the probes' messages count from the first line of this text.
-const std::string kStudy = R"([study]
-name = "t"
-[[tank]]
-name = "rect"
-spec = "box:L=3,B=3,H=3"
-[fills]
-cases = [2.0]
-[[motion]]
-name = "m"
-synth = { magnitude = 6.0, distance_km = 10, seed = 1 }
-[solver]
-dx = 0.1
-)";
-
-std::string with(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("catalogue: '" + from + "' not in the study");
-  return text.replace(at, from.size(), to);
-}
+using slosh::test::with;
+const std::string& kStudy = slosh::test::kSmallStudy;  // line numbers in messages count from its first
 
 const std::string kData = "  1.0E-01 -2.0E-01  3.0E-01  4.0E-01\n";
 const std::string kSim = "simulate --tank box:L=1,B=1,H=1 --fill 0.5 --dim 2 --dx 0.1 --quiet";
@@ -148,6 +131,10 @@ void add_records(std::vector<Probe>& p) {
                {"{dir}/n.AT2:4: NPTS = 100000000000000000000000000 but the rest of the file"},
                {},
                file("n.AT2", at2("NPTS= 100000000000000000000000000, DT= 0.01 SEC", kData))});
+}
+
+// Record paths that are no regular file, and a one-column record's --dt.
+void add_record_paths(std::vector<Probe>& p) {
   p.push_back({"record-fifo",
                "record",
                "record info {dir}/rec.fifo",
@@ -337,6 +324,10 @@ void add_studies(std::vector<Probe>& p) {
                {"(dx = 0.2 m,"},
                {},
                study(kStudy)});
+}
+
+// Study values checked against the motion and the solver's own validation.
+void add_study_values(std::vector<Probe>& p) {
   p.push_back({"study-periods-not-numbers",
                "study",
                "study {dir}/s.toml --dry-run",
@@ -383,11 +374,13 @@ void add_studies(std::vector<Probe>& p) {
 std::vector<Probe> make() {
   std::vector<Probe> p;
   add_records(p);
+  add_record_paths(p);
   add_spectra(p);
   add_command_line(p);
   add_simulate(p);
   add_outputs(p);
   add_studies(p);
+  add_study_values(p);
   return p;
 }
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "slosh/pipeline/probes.hpp"
+#include "temp_files.hpp"
 
 namespace slosh::test {
 
@@ -20,10 +21,7 @@ inline std::string file_bytes(const std::filesystem::path& p) {
 }
 
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() /
-                 ("slosh-solver-test-" + std::to_string(static_cast<long>(::getpid())) + "-" + name);
-  std::filesystem::remove_all(d);
-  return d;
+  return fresh_path("solver-test-" + name);
 }
 
 }  // namespace slosh::test

@@ -71,19 +71,10 @@ TEST_CASE("hydrostatic: 2D tank at rest, depth not a whole number of layers") {
   check_at_rest(c, 1.0, "2D-partial");
 }
 
-// 3D with the Wendland C2 kernel (docs/solver.md option): 0.048 dx, bottom pressure +0.08 % (measured). The
-// paper's cubic spline at coefh 0.92 (h = 1.59 dx, ~136 neighbours) is pairing-unstable in 3D (Dehnen & Aly
-// 2012): at rest a spurious flow grows from the lattice (0.114 dx here after 2 s; in a 1.1 m box at dx 0.05 m
-// 0.37 dx, saturating at 6 cm/s). That case is known failing: skipped (ctest: Skipped); `--no-skip` runs it.
-TEST_CASE("hydrostatic: 3D tank at rest for 2 s (Wendland C2)") {
-  SimulationConfig c;
-  c.tank = slosh::Tank::parse("box:L=1,B=0.6,H=0.9");
-  c.fill = 0.6;
-  c.dx = 0.1;
-  c.kernel = "wendland-c2";
-  check_at_rest(c, 0.6, "3D-wendland");
-}
-
+// 3D with the paper's cubic spline at coefh 0.92 (h = 1.59 dx, ~136 neighbours): pairing-unstable in 3D
+// (Dehnen & Aly 2012), a spurious flow grows from the lattice (0.114 dx here after 2 s). Known failing:
+// skipped (ctest: Skipped); `--no-skip` runs it. The passing 3D cases (Wendland C2, box and cylinder) are
+// `slosh verify`'s sph.box3d.hydrostatic and sph.cyl3d.hydrostatic (ctest verify_quick).
 TEST_CASE("hydrostatic: 3D tank at rest for 2 s (cubic spline)" * doctest::may_fail() * doctest::skip()) {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=1,B=0.6,H=0.9");

@@ -122,10 +122,10 @@ void check_float_lists(bool avx512) {
     std::array<float, 3> xa{};
     for (int d = 0; d < 3; ++d) xa[d] = s.f.xf[d][a];
     std::array<int, 3> cell{};
-    for (int d = 0; d < 3; ++d) cell[d] = s.g.coord(s.f.x[d][a], d);
+    for (int d = 0; d < 3; ++d) cell[d] = s.grid.coord(s.f.x[d][a], d);
     std::array<std::size_t, 2 * Grid<3>::kRows> rows{}, rg{};
-    s.g.rows(cell, rows);
-    s.g.ranges(rows, s.g.fstart, rg);
+    s.grid.rows(cell, rows);
+    s.grid.ranges(rows, s.grid.fstart, rg);
     RecordOp::Acc acc;
     for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, avx512);
     // Brute force in the same float arithmetic: r_ab = x_a - x_b by component, r^2 summed x, y, z.

@@ -6,10 +6,11 @@
 
 #include "slosh/common/gnuplot.hpp"
 #include "slosh/spectra/spectrum_io.hpp"
+#include "temp_files.hpp"
 
 TEST_CASE("write_png writes a PNG atomically and reports gnuplot's own error") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("slosh_plot_" + std::to_string(::getpid()));
+  const fs::path dir = slosh::test::fresh_path("plot");
   slosh::plot::Figure fig;
   fig.title = "it's a test";  // quote in a title must survive gnuplot and shell quoting
   slosh::plot::Panel p{"panel", "x (s)", "y (m)", true, true, {}};

@@ -191,7 +191,7 @@ TEST_CASE("write_motion_csv is read back by read_record (units, dt, synthetic fl
   meta.source = "test";
   meta.synthetic = true;
   meta.params = {{"seed", "7"}};
-  const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_m.csv");
+  const auto path = slosh::test::fresh_path("m.csv");
   sp::write_motion_csv(path, ts, meta);
   const auto r = sp::read_record(path);
   std::filesystem::remove(path);

@@ -11,6 +11,7 @@
 #include "shared_data.hpp"
 #include "slosh/common/io.hpp"
 #include "slosh/spectra/record.hpp"
+#include "temp_files.hpp"
 
 namespace sp = slosh::spectra;
 using slosh::test::require_shared;
@@ -27,7 +28,7 @@ struct Expect {
 
 std::filesystem::path temp_copy(const std::filesystem::path& src, const std::string& name,
                                 const std::string& eol) {
-  const auto dst = std::filesystem::temp_directory_path() / (name + std::to_string(::getpid()));
+  const auto dst = slosh::test::fresh_path(name);
   std::string out;
   for (const auto& l : slosh::read_lines(src)) out += l + eol;
   slosh::write_text_atomic(dst, out);

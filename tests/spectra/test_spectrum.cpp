@@ -12,6 +12,7 @@
 #include "slosh/spectra/sdof.hpp"
 #include "slosh/spectra/spectrum.hpp"
 #include "slosh/spectra/spectrum_io.hpp"
+#include "temp_files.hpp"
 
 namespace sp = slosh::spectra;
 using slosh::kPi;
@@ -180,7 +181,7 @@ TEST_CASE("period SPEC: comma list, start:stop:count, @file, and errors") {
   REQUIRE(r.size() == 4);
   CHECK(r[1] == doctest::Approx(0.1));
   CHECK(r[3] == doctest::Approx(10));
-  const auto f = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_periods.txt");
+  const auto f = slosh::test::fresh_path("periods.txt");
   slosh::write_text_atomic(f, "# periods\n0.2\n0.4, 0.8\n");
   CHECK(sp::parse_periods("@" + f.string()) == std::vector<double>{0.2, 0.4, 0.8});
   slosh::write_text_atomic(f, "0.2\nx\n");

@@ -6,9 +6,20 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "slosh/common/io.hpp"
 
 namespace slosh::test {
+
+/// TMPDIR/slosh-NAME-PID, removed with its contents if it exists (not created): for a folder that a command
+/// under test creates, or that outlives the scope.
+inline std::filesystem::path fresh_path(const std::string& name) {
+  // fmt, not operator+: GCC 12 at -O2 warns -Wrestrict (a false positive) on the concatenation.
+  const auto d = std::filesystem::temp_directory_path() / fmt::format("slosh-{}-{}", name, ::getpid());
+  std::filesystem::remove_all(d);
+  return d;
+}
 
 /// A file with the given text, removed at scope exit.
 struct TempFile {
@@ -28,9 +39,7 @@ struct TempFile {
 /// An empty folder, removed with its contents at scope exit.
 struct TempDir {
   std::filesystem::path path;
-  explicit TempDir(const std::string& name)
-      : path(std::filesystem::temp_directory_path() / ("slosh-" + name + "-" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path);
+  explicit TempDir(const std::string& name) : path(fresh_path(name)) {
     std::filesystem::create_directories(path);
   }
   ~TempDir() {

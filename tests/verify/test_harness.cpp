@@ -11,18 +11,14 @@
 #include "slosh/common/units.hpp"
 #include "slosh/pipeline/verify.hpp"
 #include "sph_common.hpp"
+#include "temp_files.hpp"
 
 namespace v = slosh::pipeline::verify;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("slosh-verify-test-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  return p;
-}
+fs::path temp_dir(const std::string& name) { return slosh::test::fresh_path("verify-test-" + name); }
 
 v::Case toy_case(const std::string& id, double measured, double expected) {
   v::Case c;

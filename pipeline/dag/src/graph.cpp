@@ -59,6 +59,8 @@ std::string fnv1a64_hex(const std::string& bytes) {
 }
 
 std::optional<std::string> file_fnv1a64_hex(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;  // a folder opens, and reads as empty
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::uint64_t h = fnv1a64(nullptr, 0);
@@ -67,6 +69,7 @@ std::optional<std::string> file_fnv1a64_hex(const fs::path& path) {
     in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
     h = fnv1a64(buf.data(), static_cast<std::size_t>(in.gcount()), h);
   }
+  if (in.bad()) return std::nullopt;  // a read error part way: the hash of a prefix is no file's hash
   return fmt::format("{:016x}", h);
 }
 

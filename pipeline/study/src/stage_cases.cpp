@@ -194,6 +194,33 @@ json run_sph(Context& c, const Study& st, const StudyCase& k) {
           {"window_s", w.duration}};
 }
 
+/// The study's SPH free-decay runs (tank name, fill): every tank at every period fill with
+/// periods.sph_free_decay, else with periods.damping_check the first tank at the first case fill, else none.
+/// The period tasks, the work estimate and the preflight all take this one list.
+std::vector<std::pair<std::string, double>> free_decay_runs(const Study& st) {
+  std::vector<std::pair<std::string, double>> runs;
+  if (st.periods.sph_free_decay) {
+    for (const auto& t : st.tanks)
+      for (double f : st.period_fills) runs.emplace_back(t.name, f);
+  } else if (st.periods.damping_check) {
+    runs.emplace_back(st.tanks.front().name, st.case_fills.front());
+  }
+  return runs;
+}
+
+/// A free-decay run: the case settings released from the tilt periods.free_decay_amplitude, no motion.
+solver::SimulationConfig free_decay_config(const Study& st, const std::string& tank, double fill) {
+  auto cfg = base_config(st.tank(tank).tank, fill, st.solver);
+  cfg.initial_tilt = st.periods.free_decay_amplitude;
+  cfg.duration = st.periods.free_decay_duration;
+  cfg.excitation = solver::Excitation::none();
+  return cfg;
+}
+
+std::string free_decay_id(const Study& st, const std::string& tank, double fill) {
+  return "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill);
+}
+
 /// Largest sum of `impulse` over any `k` consecutive output intervals (the impulse of one impact).
 double max_window_sum(const std::vector<double>& impulse, std::size_t k) {
   double best = 0, run = 0;
@@ -274,11 +301,8 @@ json free_decay_measure(const std::vector<double>& t, const std::vector<double>&
 }
 
 json run_free_decay(Context& c, const Study& st, const std::string& tank, double fill) {
-  auto cfg = base_config(st.tank(tank).tank, fill, st.solver);
-  cfg.initial_tilt = st.periods.free_decay_amplitude;
-  cfg.duration = st.periods.free_decay_duration;
-  cfg.excitation = solver::Excitation::none();
-  const std::string dir = "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill);
+  const auto cfg = free_decay_config(st, tank, fill);
+  const std::string dir = free_decay_id(st, tank, fill);
   run_solver(c, cfg, dir);
   const auto sp = read_csv(c.out_dir() / (dir + "/probes.csv"));
   const double T1 = analytic::sloshing_modes(cfg.tank, fill, 1).at(0).period;
@@ -312,25 +336,18 @@ void add_period_tasks(TaskGraph& g, const StageEnv& env) {
                out[t.name][fill_percent(t.tank, f)] = analytic::sloshing_modes(t.tank, f, 1).at(0).period;
            return json{{"analytic", out}};
          }});
-  std::vector<std::pair<std::string, double>> runs;
-  if (st.periods.sph_free_decay) {
-    for (const auto& t : st.tanks)
-      for (double f : st.period_fills) runs.emplace_back(t.name, f);
-  } else if (st.periods.damping_check) {
-    runs.emplace_back(st.tanks.front().name, st.case_fills.front());
-  }
   json sin = solver_inputs(st);
   sin.erase("solver.window");
   sin.erase("solver.window_start");
   sin.erase("solver.pressure_times");
-  for (const auto& [tank, fill] : runs) {
+  for (const auto& [tank, fill] : free_decay_runs(st)) {
     json fin = {{"solver", sin},
                 {"config", base_config(st.tank(tank).tank, fill, st.solver).result_json()},
                 {"tank", st.tank(tank).tank.spec()},
                 {"fill", fill},
                 {"amplitude", st.periods.free_decay_amplitude},
                 {"duration", st.periods.free_decay_duration}};
-    g.add({.id = "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill),
+    g.add({.id = free_decay_id(st, tank, fill),
            .kind = "freedecay",
            .inputs = fin,
            .heavy = true,
@@ -413,16 +430,9 @@ WorkEstimate heavy_work(const Study& st, const TaskGraph& g) {
   for (const auto& k : study_cases(st))
     if (g.contains("sph/" + k.id()))
       w["sph/" + k.id()] = steps(base_config(st.tank(k.tank).tank, k.fill, st.solver), window);
-  std::vector<double> fills = st.period_fills;  // the damping check runs at a case fill
-  fills.insert(fills.end(), st.case_fills.begin(), st.case_fills.end());
-  for (const auto& t : st.tanks)
-    for (double f : fills) {
-      const std::string id = "freedecay/" + t.name + "-" + fill_percent(t.tank, f);
-      if (!g.contains(id) || w.count(id)) continue;
-      auto c = base_config(t.tank, f, st.solver);
-      c.initial_tilt = st.periods.free_decay_amplitude;
-      w[id] = steps(c, st.periods.free_decay_duration);
-    }
+  for (const auto& [tank, fill] : free_decay_runs(st))
+    if (const auto id = free_decay_id(st, tank, fill); g.contains(id))
+      w[id] = steps(free_decay_config(st, tank, fill), st.periods.free_decay_duration);
   return w;
 }
 
@@ -457,16 +467,9 @@ void check_config(const Study& st, const solver::SimulationConfig& cfg, const st
 void preflight_sph(const Study& st) {
   for (const auto& k : study_cases(st))
     check_config(st, base_config(st.tank(k.tank).tank, k.fill, st.solver), "case " + k.id(), false);
-  for (const auto& t : st.tanks)
-    for (double f : st.periods.sph_free_decay ? st.period_fills
-                    : (st.periods.damping_check && &t == &st.tanks.front())
-                        ? std::vector<double>{st.case_fills.front()}
-                        : std::vector<double>{}) {
-      auto cfg = base_config(t.tank, f, st.solver);
-      cfg.initial_tilt = st.periods.free_decay_amplitude;
-      cfg.duration = st.periods.free_decay_duration;
-      check_config(st, cfg, fmt::format("free decay of tank '{}' at {} m", t.name, f), true);
-    }
+  for (const auto& [tank, fill] : free_decay_runs(st))
+    check_config(st, free_decay_config(st, tank, fill),
+                 fmt::format("free decay of tank '{}' at {} m", tank, fill), true);
 }
 
 }  // namespace slosh::pipeline::detail

@@ -240,14 +240,18 @@ Case decay_case(const DecaySpec& s) {
 
 // ------------------------------------------------------------------------------------------- harmonic
 
-/// docs/solver.md §6 test 5: small harmonic base motion away from resonance (f = f1/2, a0 = 0.03 g), wall
-/// elevation against the analytic modal solution (docs/analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the
-/// SPH probe's x), correlation >= 0.95 and peak within 10 % over the first 10 s. Three stated choices, each
-/// measured on the 2D case (tests/solver/test_harmonic.cpp): the amplitude ramps in as (1 - cos) over 1.5
-/// forcing periods (from rest the undamped reference keeps a free first-mode vibration that the damped SPH
-/// liquid cannot: alone it caps the correlation near 0.89); probe lines 2h inside the walls (the column
-/// next to a dynamic wall is nearly pinned; at h the peak reads 34 % low); delta-SPH 0.1 with alpha = 0.01
-/// (docs/solver.md §1 allows it for coarse runs; the paper's alpha = 0.1 reads -15 % at L/dx = 30).
+/// docs/solver.md §6 test 5: small harmonic base motion away from resonance (f = f1/2, a0 = 0.03 g, wall
+/// amplitude about 10 mm = 0.5 dx at L/dx = 30), wall elevation against the analytic modal solution
+/// (docs/analytic.md §4 recipe 2, 8 modes, zeta 0.5 %, at the SPH probe's x), correlation >= 0.95 and peak
+/// within 10 % over the first 10 s. Three stated choices, each measured on the 2D case (correlation / peak):
+/// - The amplitude ramps in as (1 - cos) over 1.5 forcing periods (= 3 natural periods). From rest the
+///   undamped reference keeps a free first-mode vibration of (Omega/omega_1) x the forced one that the damped
+///   SPH liquid cannot: alone it caps the correlation near 1/sqrt(1 + 0.5^2) = 0.89 (plain start at L/dx =
+///   20: 0.85 / -47 %). The ramp leaves < 5 % free vibration for a natural frequency within +-8 %.
+/// - Probe lines 2h inside the walls: the column next to a dynamic wall is nearly pinned (0.973 / -34 % at
+///   h, 0.998 / -9 % at 2h).
+/// - delta-SPH 0.1 with alpha = 0.01 (docs/solver.md §1 allows it for coarse runs): the paper's alpha = 0.1
+///   gives a Stokes layer of about 8 cm per wall at L/dx = 30 (nu = alpha h c0 / 8) and reads 0.970 / -15 %.
 CaseOutput run_harmonic_sph(const CaseEnv& env, const std::string& id, double f) {
   const SimRun& r = env.sim(id);
   const auto& c = r.config;
@@ -316,7 +320,8 @@ Case probe_lines_case();                          // cases_probes.cpp
 
 std::vector<Case> sph_cases(Level level) {
   const bool quick = level == Level::Quick;
-  // 2D decay: the x-z slice of a 0.6 m box at D/L = 0.33 (tests/solver/test_free_decay.cpp), tilt 0.03 m;
+  // 2D decay: the x-z slice of a 0.6 m box at D/L = 0.33, tilt 0.03 m (3 dx at L/dx = 60: a tilt of 1 dx is
+  // mostly the staircase of whole lattice layers);
   // quick L/dx = 30, 40, 60, full 40, 60, 80 (docs/solver.md §6 test 4: 2 % at L/dx >= 60). At the paper's
   // D/L = 0.67 the period is 4-5 % short at L/dx = 60 (dynamic-boundary wall layer; docs/solver.md §6).
   const std::string box2d = "box:L=0.6,B=0.6,H=0.4";

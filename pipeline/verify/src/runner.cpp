@@ -331,10 +331,21 @@ bool matches_only(const std::string& id, const std::string& pattern) {
   return false;
 }
 
+std::string to_string(DataFilter f) {
+  switch (f) {
+    case DataFilter::Any:
+      return "any";
+    case DataFilter::None:
+      return "none";
+    case DataFilter::Shared:
+      return "shared";
+  }
+  return "?";
+}
+
 DataFilter parse_data_filter(const std::string& s) {
-  if (s == "any") return DataFilter::Any;
-  if (s == "none") return DataFilter::None;
-  if (s == "shared") return DataFilter::Shared;
+  for (auto f : {DataFilter::Any, DataFilter::None, DataFilter::Shared})
+    if (s == to_string(f)) return f;
   throw InputError(fmt::format("--data '{}': any, none or shared", s));
 }
 
@@ -352,10 +363,8 @@ std::vector<Case> select_cases(const VerifyOptions& o) {
 VerifyReport run_verify(const VerifyOptions& o) {
   const std::vector<Case> selected = select_cases(o);
   if (selected.empty())
-    throw InputError(fmt::format("--only '{}' --data {}: no verification case matches", o.only,
-                                 o.data == DataFilter::Any    ? "any"
-                                 : o.data == DataFilter::None ? "none"
-                                                              : "shared"));
+    throw InputError(
+        fmt::format("--only '{}' --data {}: no verification case matches", o.only, to_string(o.data)));
   return run_cases(selected, o);
 }
 

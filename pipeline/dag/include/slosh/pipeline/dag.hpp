@@ -295,8 +295,8 @@ std::vector<std::vector<std::string>> balance_shares(const WorkEstimate& work, i
 /// FNV-1a 64-bit hash of bytes, as 16 lower-case hex digits (stable across machines and runs).
 std::string fnv1a64_hex(const std::string& bytes);
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t seed = 0xcbf29ce484222325ULL);
-/// fnv1a64_hex of a file's bytes, read in blocks (outputs and binaries of any size); nullopt when the
-/// file cannot be opened.
+/// fnv1a64_hex of a file's bytes, read in blocks (outputs and binaries of any size); nullopt when it is not a
+/// regular file, cannot be opened or fails part way.
 std::optional<std::string> file_fnv1a64_hex(const std::filesystem::path& path);
 /// Canonical JSON text (object keys sorted, no whitespace, shortest round-trip numbers).
 std::string canonical(const json& j);

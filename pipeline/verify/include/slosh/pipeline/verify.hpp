@@ -170,7 +170,8 @@ bool matches_only(const std::string& case_id, const std::string& pattern);
 /// --data: which cases by the data they read. "any" (default), "none" (only cases that need nothing under
 /// the shared dir: they pass or fail in a clone without it), "shared" (only those that need it).
 enum class DataFilter { Any, None, Shared };
-DataFilter parse_data_filter(const std::string& s);
+DataFilter parse_data_filter(const std::string& s);  ///< the inverse of to_string
+std::string to_string(DataFilter f);                 ///< "any", "none" or "shared"
 
 struct VerifyOptions {
   Level level = Level::Quick;
