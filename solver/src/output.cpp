@@ -101,7 +101,8 @@ void write_profile(const std::filesystem::path& path, double t, const Simulation
                    const Profile& p) {
   write_file_atomic(path, [&](std::ostream& o) {
     o << fmt::format(
-        "# wall pressure at t = {:.3f} s, tank {}, fill {} m; lines x = +/-{} m, y = 0 (one h "
+        "# wall pressure at t = {:.6f} s (the first step end at or after the requested time), tank {}, fill "
+        "{} m; lines x = +/-{} m, y = 0 (one h "
         "inside the walls); Shepard-interpolated from the liquid\n",
         t, c.tank.spec(), c.fill, m.pressure_x);
     o << "# z_m height m; p_pos_Pa/p_neg_Pa total pressure Pa at the +x/-x wall; frac_*: liquid fraction "

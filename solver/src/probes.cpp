@@ -139,11 +139,6 @@ ProbeRow measure(Sim<D>& s, double ag, HealthRow& health) {
   row.roof = fb.fz_roof;
   row.shear = fb.fx;
   row.moment = fb.moment;
-  ForceWindow roof = s.roof_window, shear = s.shear_window;
-  roof.add_sample(row.roof);
-  shear.add_sample(row.shear);
-  row.roof_peak = roof.hi, row.roof_impulse = roof.impulse;
-  row.shear_peak = shear.peak_abs(), row.shear_impulse = shear.impulse;
   // Kinetic energy (relative to the tank) and health, in fixed blocks combined in order.
   const auto& f = s.f;
   constexpr std::size_t grain = 4096;

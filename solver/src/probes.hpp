@@ -26,8 +26,8 @@ struct Profile {
   std::vector<double> z, p_pos, p_neg, frac_pos, frac_neg;
 };
 
-/// Brings the grid and the equation of state up to date, then measures everything; the force peaks and
-/// impulses are those of the windows in `s` (with the sample at t), which the caller resets.
+/// Brings the grid and the equation of state up to date (as the next step would: the trajectory does not
+/// change), then measures everything at s.t but the force windows' peaks and impulses (RunFiles adds them).
 template <int D>
 ProbeRow measure(Sim<D>& s, double ag, HealthRow& health);
 

@@ -57,13 +57,8 @@ void RunFiles::reopen(const Bookkeeping& bk) {
   if (cfg_.pressure_series_dt > 0.0) open(series_out_, series, bk.series_bytes);
 }
 
-double RunFiles::next_event(const Bookkeeping& bk) const {
-  double t = static_cast<double>(bk.next_out) * cfg_.output_dt;
-  if (cfg_.vtk_dt > 0.0) t = std::min(t, static_cast<double>(bk.next_vtk) * cfg_.vtk_dt);
-  if (cfg_.pressure_series_dt > 0.0)
-    t = std::min(t, static_cast<double>(bk.next_series) * cfg_.pressure_series_dt);
-  if (bk.next_pressure < ptimes_.size()) t = std::min(t, ptimes_[bk.next_pressure]);
-  return t;
+bool RunFiles::probe_due_by(const Bookkeeping& bk, double t) const {
+  return due(t, static_cast<double>(bk.next_out) * cfg_.output_dt);
 }
 
 fs::path RunFiles::profile_path(double t) const { return dir / fmt::format("pressure_t{:.3f}.csv", t); }
@@ -71,28 +66,65 @@ fs::path RunFiles::vtk_path(std::uint64_t k) const {
   return vtk_dir / fmt::format("particles_{:05d}.vtp", k);
 }
 
+namespace {
+/// a + w (b - a) for every measured column (equal values stay exact: the mass, the dt of one step).
+ProbeRow lerp(const ProbeRow& a, const ProbeRow& b, double w) {
+  auto l = [w](double x, double y) { return x + w * (y - x); };
+  ProbeRow r = b;
+  for (auto m : {&ProbeRow::eta_pos, &ProbeRow::eta_neg, &ProbeRow::ke, &ProbeRow::roof, &ProbeRow::shear,
+                 &ProbeRow::moment, &ProbeRow::mass, &ProbeRow::eta_pos_outer, &ProbeRow::eta_neg_outer,
+                 &ProbeRow::eta_wall_pos, &ProbeRow::eta_wall_neg})
+    r.*m = l(a.*m, b.*m);
+  return r;
+}
+}  // namespace
+
+// Every row due by sim.t. The force windows hold the steps since the last row; the last step [t - h, t]
+// straddles a row time t_k < t, so its share after t_k, F (t - t_k), moves to the next window (its force
+// counts in both windows' peaks).
 template <int D>
-void RunFiles::write_due(Sim<D>& sim, Bookkeeping& bk, double ag) {
+void RunFiles::write_probe_rows(Sim<D>& sim, Bookkeeping& bk, const std::function<double(double)>& ag,
+                                const ProbeRow* before, const ProbeRow& after, const HealthRow& hr) {
   const double t = sim.t;
-  const double t_out = static_cast<double>(bk.next_out) * cfg_.output_dt;
-  const bool out = due(t, t_out);
-  const bool vtk = cfg_.vtk_dt > 0.0 && due(t, static_cast<double>(bk.next_vtk) * cfg_.vtk_dt);
-  const bool ser =
-      cfg_.pressure_series_dt > 0.0 && due(t, static_cast<double>(bk.next_series) * cfg_.pressure_series_dt);
+  bool health_written = false;
+  for (double tk; due(t, tk = static_cast<double>(bk.next_out) * cfg_.output_dt); ++bk.next_out) {
+    const bool inside = before && tk < t && t > before->t;
+    ProbeRow row = inside ? lerp(*before, after, (tk - before->t) / (t - before->t)) : after;
+    if (inside) row.t = tk, row.ag = ag(tk);
+    const double tail = inside ? t - tk : 0.0;
+    ForceWindow roof = sim.roof_window, shear = sim.shear_window;
+    roof.impulse -= sim.last.roof_fz * tail, shear.impulse -= sim.last.wall_fx * tail;
+    roof.add_sample(row.roof), shear.add_sample(row.shear);
+    row.roof_peak = roof.hi, row.roof_impulse = roof.impulse;
+    row.shear_peak = shear.peak_abs(), row.shear_impulse = shear.impulse;
+    probes_out_ << probe_line(row);
+    if (!health_written) health_out_ << health_line(t, hr), health_written = true;  // at the step's end
+    sim.roof_window = ForceWindow{}, sim.shear_window = ForceWindow{};
+    if (tail > 0.0)
+      sim.roof_window.add_step(sim.last.roof_fz, tail), sim.shear_window.add_step(sim.last.wall_fx, tail);
+  }
+}
+
+template <int D>
+void RunFiles::write_due(Sim<D>& sim, Bookkeeping& bk, const std::function<double(double)>& ag,
+                         const ProbeRow* before) {
+  const double t = sim.t;
+  const bool out = probe_due_by(bk, t);
+  auto vtk_at = [&] { return static_cast<double>(bk.next_vtk) * cfg_.vtk_dt; };
+  auto ser_at = [&] { return static_cast<double>(bk.next_series) * cfg_.pressure_series_dt; };
+  const bool vtk = cfg_.vtk_dt > 0.0 && due(t, vtk_at());
+  const bool ser = cfg_.pressure_series_dt > 0.0 && due(t, ser_at());
   const bool prof = bk.next_pressure < ptimes_.size() && due(t, ptimes_[bk.next_pressure]);
   if (!out && !vtk && !ser && !prof) return;
   HealthRow hr;
-  const ProbeRow row = measure<D>(sim, ag, hr);  // also brings the EOS and grid up to date
-  if (out) {
-    probes_out_ << probe_line(row);
-    health_out_ << health_line(t, hr);
-    ++bk.next_out;
-    sim.roof_window = ForceWindow{}, sim.shear_window = ForceWindow{};
-  }
+  const ProbeRow row = measure<D>(sim, ag(t), hr);  // also brings the EOS and grid up to date
+  if (out) write_probe_rows(sim, bk, ag, before, row, hr);
   if (ser || prof) {
     const Profile p = wall_pressure<D>(sim);
-    if (ser) series_out_ << series_line(t, p), ++bk.next_series;
-    if (prof) write_profile(profile_path(ptimes_[bk.next_pressure]), t, cfg_, model_, p), ++bk.next_pressure;
+    if (ser) series_out_ << series_line(t, p);
+    while (cfg_.pressure_series_dt > 0.0 && due(t, ser_at())) ++bk.next_series;
+    for (; bk.next_pressure < ptimes_.size() && due(t, ptimes_[bk.next_pressure]); ++bk.next_pressure)
+      write_profile(profile_path(ptimes_[bk.next_pressure]), t, cfg_, model_, p);
   }
   if (vtk) {
     write_vtp(vtk_path(bk.next_vtk), snapshot<D>(sim));
@@ -182,8 +214,10 @@ void RunFiles::write_run_json(const Sim<D>& sim, const RunSummary& s, const std:
   write_text_atomic(run_json, j.dump(2) + "\n");
 }
 
-template void RunFiles::write_due<2>(Sim<2>&, Bookkeeping&, double);
-template void RunFiles::write_due<3>(Sim<3>&, Bookkeeping&, double);
+template void RunFiles::write_due<2>(Sim<2>&, Bookkeeping&, const std::function<double(double)>&,
+                                     const ProbeRow*);
+template void RunFiles::write_due<3>(Sim<3>&, Bookkeeping&, const std::function<double(double)>&,
+                                     const ProbeRow*);
 template void RunFiles::write_run_json<2>(const Sim<2>&, const RunSummary&, const std::string&, double,
                                           const std::string&) const;
 template void RunFiles::write_run_json<3>(const Sim<3>&, const RunSummary&, const std::string&, double,

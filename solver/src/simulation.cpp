@@ -7,7 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <optional>
 
 #include "checkpoint.hpp"
 #include "output.hpp"
@@ -103,8 +105,8 @@ RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::ato
     files.start();
   }
   auto ag = [&](double t) { return cfg.excitation.at(t + cfg.start); };
-  auto write_outputs = [&]() { files.write_due(sim, bk, ag(sim.t)); };
-  if (!cfg.resume) write_outputs();
+  const std::function<double(double)> ag_at = ag;
+  if (!cfg.resume) files.write_due(sim, bk, ag_at, nullptr);
   auto last_ckpt = Clock::now();
   auto checkpoint = [&]() {
     files.flush(bk);
@@ -119,18 +121,23 @@ RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::ato
         sum.status = RunStatus::Interrupted;
         break;
       }
-      const double target = std::min(files.next_event(bk), cfg.duration);
-      const double remaining = target - sim.t;
+      // Only the run's end is landed on: outputs never shorten a step (RunFiles::write_due).
+      const double remaining = cfg.duration - sim.t;
       double h = sim.dt;
       bool land = false;
       if (remaining <= h * (1.0 + 1e-9))
         h = remaining, land = true;
       else if (remaining < 2.0 * h)
         h = 0.5 * remaining;
+      std::optional<detail::ProbeRow> before;
+      if (files.probe_due_by(bk, land ? cfg.duration : sim.t + h)) {
+        detail::HealthRow unused;
+        before = detail::measure<D>(sim, ag(sim.t), unused);
+      }
       sim.advance(h, ag(sim.t), ag(sim.t + 0.5 * h));
-      if (land) sim.t = target;
+      if (land) sim.t = cfg.duration;
       sim.dt = sim.cfl_dt();
-      write_outputs();
+      files.write_due(sim, bk, ag_at, before ? &*before : nullptr);
       if (progress)
         progress(Progress{sim.t, cfg.duration, sim.step, seconds_since(wall0), h, sim.last.roof_fz,
                           sim.last.wall_fx});

@@ -96,3 +96,36 @@ TEST_CASE("robustness: an unstable run stops with a NumericalError naming time a
   CHECK(std::filesystem::exists(c.out_dir / "probes.csv"));
   std::filesystem::remove_all(c.out_dir);
 }
+
+TEST_CASE("determinism: output_dt does not change the trajectory, and the shared rows are equal at either rate") {
+  // The steps never land on output times (docs/solver.md section 3), so halving output_dt adds rows between
+  // the same steps: the shared rows are equal bitwise, and two half windows add up to the whole one.
+  auto coarse = tiny(2, "out-coarse");
+  auto fine = tiny(2, "out-fine");
+  coarse.output_dt = 0.01, fine.output_dt = 0.005;
+  coarse.pressure_times.clear(), fine.pressure_times.clear();
+  coarse.vtk_dt = fine.vtk_dt = 0;
+  const auto sc = run_simulation(coarse), sf = run_simulation(fine);
+  CHECK(sc.steps == sf.steps);
+  const auto pc = slosh::pipeline::analysis::read_probes(sc.probes_csv);
+  const auto pf = slosh::pipeline::analysis::read_probes(sf.probes_csv);
+  REQUIRE(pc.t.size() == 9);
+  REQUIRE(pf.t.size() == 17);
+  for (std::size_t i = 0; i < pc.t.size(); ++i) {
+    CAPTURE(i);
+    CHECK(pc.t[i] == pf.t[2 * i]);
+    CHECK(pc.eta_pos[i] == pf.eta_pos[2 * i]);
+    CHECK(pc.eta_wall_neg[i] == pf.eta_wall_neg[2 * i]);
+    CHECK(pc.roof[i] == pf.roof[2 * i]);
+    CHECK(pc.shear[i] == pf.shear[2 * i]);
+    if (i == 0) continue;
+    // Sums of the same step terms in another grouping: equal to rounding (9 digits in the CSV).
+    const double scale = std::abs(pc.shear_impulse[i]) + 1e-12;
+    CHECK(std::abs(pc.shear_impulse[i] - pf.shear_impulse[2 * i - 1] - pf.shear_impulse[2 * i]) <=
+          1e-8 * scale);
+    // The fine windows hold the same steps and one more sample (at the mid time).
+    CHECK(std::max(pf.shear_peak[2 * i - 1], pf.shear_peak[2 * i]) >= pc.shear_peak[i]);
+  }
+  std::filesystem::remove_all(coarse.out_dir);
+  std::filesystem::remove_all(fine.out_dir);
+}

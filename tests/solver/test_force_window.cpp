@@ -33,12 +33,18 @@ TEST_CASE("force window: on a 95 % run, probes.csv's peak and impulse are those 
   });
   const auto p = slosh::pipeline::analysis::read_probes(s.probes_csv);
   REQUIRE(p.t.size() == 13);
-  std::size_t k = 0;
+  // Steps do not land on output times: interval i is (t[i-1], t[i]], and each step [t - dt, t] counts in
+  // every interval it overlaps, its impulse by the overlap.
+  std::size_t straddling = 0;
   for (std::size_t i = 1; i < p.t.size(); ++i) {
+    CHECK(p.t[i] == doctest::Approx(0.025 * static_cast<double>(i)).epsilon(1e-12));
     double imp = 0, peak = p.roof[i], shear_imp = 0, shear_peak = std::abs(p.shear[i]);
-    for (; k < steps.size() && steps[k].t <= p.t[i] + 1e-9; ++k) {
-      imp += steps[k].roof * steps[k].dt, peak = std::max(peak, steps[k].roof);
-      shear_imp += steps[k].shear * steps[k].dt, shear_peak = std::max(shear_peak, std::abs(steps[k].shear));
+    for (const auto& st : steps) {
+      const double overlap = std::min(st.t, p.t[i]) - std::max(st.t - st.dt, p.t[i - 1]);
+      if (overlap <= 0) continue;
+      straddling += overlap < st.dt * (1 - 1e-9);
+      imp += st.roof * overlap, peak = std::max(peak, st.roof);
+      shear_imp += st.shear * overlap, shear_peak = std::max(shear_peak, std::abs(st.shear));
     }
     CAPTURE(i);
     CHECK(p.roof_impulse[i] == doctest::Approx(imp).epsilon(1e-8));  // 9 digits in the CSV
@@ -47,7 +53,7 @@ TEST_CASE("force window: on a 95 % run, probes.csv's peak and impulse are those 
     CHECK(p.shear_peak[i] == doctest::Approx(shear_peak).epsilon(1e-8));
     CHECK(p.roof_peak[i] >= p.roof[i]);  // the peak includes the sample at t
   }
-  CHECK(k == steps.size());
+  CHECK(straddling > 0);  // some steps cross an output time (else the split above is not exercised)
   CHECK(s.roof_force_max_N > 0.0);
   std::filesystem::remove_all(c.out_dir);
 }
