@@ -22,11 +22,7 @@ using namespace slosh::pipeline;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const auto d = slosh::test::fresh_path("dag-" + name);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return slosh::test::fresh_dir("dag-" + name); }
 
 // Records the order in which tasks ran and how many times each ran.
 struct Log {

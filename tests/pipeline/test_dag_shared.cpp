@@ -23,11 +23,7 @@ using namespace slosh::pipeline;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const auto d = slosh::test::fresh_path("dagsh-" + name);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return slosh::test::fresh_dir("dagsh-" + name); }
 
 /// Appends "<id> <pid>" to OUT/ran.log each time it runs (O_APPEND lines are atomic), after `sleep_ms`.
 Task logged(const std::string& id, std::vector<std::string> deps, int sleep_ms, bool heavy = false) {

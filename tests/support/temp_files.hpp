@@ -21,6 +21,13 @@ inline std::filesystem::path fresh_path(const std::string& name) {
   return d;
 }
 
+/// fresh_path(name), created empty (for a folder that outlives the scope; TempDir removes its own).
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  auto d = fresh_path(name);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 /// A file with the given text, removed at scope exit.
 struct TempFile {
   std::filesystem::path path;
