@@ -21,6 +21,13 @@ function(slosh_add_test name)
                          ${T_PROPERTIES} ADD_LABELS 0)
 endfunction()
 
+# The test main itself: a skipped case does not run, and the exit codes ctest reads.
+add_executable(test_main_selftest support/selftest.cpp)
+target_link_libraries(test_main_selftest PRIVATE slosh_test_main)
+add_test(NAME test_main_exit_codes COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:test_main_selftest> -P
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/support/check_test_main.cmake)
+set_tests_properties(test_main_exit_codes PROPERTIES LABELS unit)
+
 # The dependency rule between the folders (ARCHITECTURE.md), checked on every #include line.
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                                ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)

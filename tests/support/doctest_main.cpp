@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "skip.hpp"
 
@@ -55,13 +56,16 @@ bool filters_by_name(int argc, char** argv) {
          has_arg(argc, argv, "--dt-test-case=") || has_arg(argc, argv, "--dt-tc=");
 }
 
-// The number of cases the command line's filters select when skip decorations are ignored.
+// The number of cases the command line's filters select when skip decorations are ignored. --count goes on
+// the command line: it is a bare flag, and Context::setOption("count", true) passes "-count=true", which
+// doctest 2.4 ignores (the query then ran the skipped case).
 unsigned selected_ignoring_skip(int argc, char** argv) {
-  doctest::Context q(argc, argv);
+  std::vector<const char*> args(argv, argv + argc);
+  args.push_back("--no-skip");
+  args.push_back("--count");
+  doctest::Context q(static_cast<int>(args.size()), args.data());
   std::ostringstream quiet;
   q.setCout(&quiet);
-  q.setOption("no-skip", true);
-  q.setOption("count", true);
   q.run();
   return RanCases::passing_filters;
 }
