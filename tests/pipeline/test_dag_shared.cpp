@@ -240,6 +240,9 @@ TEST_CASE("run_elsewhere: a degraded heavy task runs here, never elsewhere, and 
   CHECK(s.at("sph").outputs.value("degraded", false));
   CHECK(s.at("sph").outputs.value("beside", false));  // beside the good sph.txt of the first run
   CHECK(ex2.calls == 0);
+  // The stamp is still the good run's (a degraded run writes none).
+  const json stamp = json::parse(slosh::read_text_file(out / ".tasks" / "sph.json"));
+  CHECK_FALSE(stamp["outputs"].value("degraded", false));
   fs::remove_all(out);
 }
 
