@@ -97,7 +97,8 @@ TEST_CASE("robustness: an unstable run stops with a NumericalError naming time a
   std::filesystem::remove_all(c.out_dir);
 }
 
-TEST_CASE("determinism: output_dt does not change the trajectory, and the shared rows are equal at either rate") {
+TEST_CASE(
+    "determinism: output_dt does not change the trajectory, and the shared rows are equal at either rate") {
   // The steps never land on output times (docs/solver.md section 3), so halving output_dt adds rows between
   // the same steps: the shared rows are equal bitwise, and two half windows add up to the whole one.
   auto coarse = tiny(2, "out-coarse");
