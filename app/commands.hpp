@@ -1,8 +1,6 @@
 #pragma once
 // Each component's subcommands are registered by one function, defined in its own cmd_*.cpp.
 #include <atomic>
-#include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
