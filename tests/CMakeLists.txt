@@ -9,6 +9,10 @@ target_include_directories(slosh_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/su
 target_compile_definitions(slosh_test_main PUBLIC SLOSH_DEFAULT_SHARED_DIR="${SLOSH_SHARED_DIR}"
                                                   SLOSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# unit_tests builds what `ctest -L unit` runs and nothing else (CI's sanitizer build skips the validation
+# executables).
+add_custom_target(unit_tests)
+
 # slosh_add_test(NAME SOURCES a.cpp b.cpp LIBS slosh::x LABEL unit|validation [PROPERTIES ctest props...])
 function(slosh_add_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;PROPERTIES" ${ARGN})
@@ -19,11 +23,15 @@ function(slosh_add_test name)
   target_link_libraries(${name} PRIVATE slosh_test_main ${T_LIBS} slosh::warnings)
   doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${T_LABEL} SKIP_RETURN_CODE 77
                          ${T_PROPERTIES} ADD_LABELS 0)
+  if(T_LABEL STREQUAL unit)
+    add_dependencies(unit_tests ${name})
+  endif()
 endfunction()
 
 # The test main itself: a skipped case does not run, and the exit codes ctest reads.
 add_executable(test_main_selftest support/selftest.cpp)
 target_link_libraries(test_main_selftest PRIVATE slosh_test_main)
+add_dependencies(unit_tests test_main_selftest)
 add_test(NAME test_main_exit_codes COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:test_main_selftest> -P
                                            ${CMAKE_CURRENT_SOURCE_DIR}/support/check_test_main.cmake)
 set_tests_properties(test_main_exit_codes PROPERTIES LABELS unit)

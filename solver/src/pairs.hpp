@@ -18,6 +18,19 @@
 
 namespace slosh::solver::detail {
 
+/// How the float pair loop compacts the candidates inside the support into its neighbour list. All three give
+/// the same list in the same order; the vector ones run only where the CPU has the instructions.
+enum class Compaction { Portable, Avx2, Avx512 };
+
+/// The best compaction this CPU runs.
+inline Compaction best_compaction() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (__builtin_cpu_supports("avx512f")) return Compaction::Avx512;
+  if (__builtin_cpu_supports("avx2")) return Compaction::Avx2;
+#endif
+  return Compaction::Portable;
+}
+
 /// Constants of one run derived from the configuration (docs/solver.md section 1).
 struct Params {
   double dx = 0.0, h = 0.0, rho0 = 1000.0, B = 0.0, gamma = 7.0, c0 = 0.0, g = 9.81;
@@ -35,7 +48,7 @@ struct Params {
   double cfl = 0.2;
   bool local_c = true;
   bool symplectic = false;
-  bool avx512 = false;  ///< the CPU has AVX-512F (the float neighbour search then uses it)
+  Compaction compaction = Compaction::Portable;  ///< the float neighbour search's path (the CPU's best)
   int shepard_every = 30;
   KernelKind kernel = KernelKind::CubicSpline;
   /// The constants of a liquid-wall pair seen from the liquid particle: the viscosity scaled by wall_visc,
@@ -160,6 +173,54 @@ __attribute__((target("avx512f"))) inline void collect_avx512(const std::array<c
   }
   nl.n = n;
 }
+
+/// Left-pack permutations of 8 lanes: nibble k of entry m is the lane of the k-th set bit of m.
+inline constexpr std::array<std::uint32_t, 256> kPack8 = [] {
+  std::array<std::uint32_t, 256> t{};
+  for (std::uint32_t m = 0; m < 256; ++m) {
+    std::uint32_t v = 0, k = 0;
+    for (std::uint32_t j = 0; j < 8; ++j)
+      if ((m >> j) & 1u) v |= j << (4 * k++);
+    t[m] = v;
+  }
+  return t;
+}();
+
+/// collect() for float positions with AVX2: distances 8 candidates at a time, compacted by a permutation
+/// from kPack8 (AVX2 has no compress instruction), then plain stores; the same list in the same order as
+/// the other two, in collect_avx512's arithmetic. Called only where the CPU has AVX2 (1.5x the portable
+/// path's pair rate on an AVX2-only AMD EPYC, BENCHMARKS.md).
+template <int D>
+__attribute__((target("avx2"))) inline void collect_avx2(const std::array<const float*, D>& xb,
+                                                         std::size_t c0, std::size_t m,
+                                                         const std::array<float, D>& xa, float rc2,
+                                                         NeighbourList<D, float>& nl) {
+  const __m256 lim = _mm256_set1_ps(rc2);
+  const __m256i iota = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i shifts = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
+  const __m256i nibble = _mm256_set1_epi32(0xF);
+  std::size_t n = nl.n;
+  for (std::size_t k = 0; k < m; k += 8) {
+    const __m256i live = _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(m - k)), iota);
+    const std::size_t b = c0 + k;
+    __m256 dr[D];
+    __m256 r2 = _mm256_setzero_ps();
+    for (int d = 0; d < D; ++d) {
+      dr[d] = _mm256_sub_ps(_mm256_set1_ps(xa[d]), _mm256_maskload_ps(xb[d] + b, live));
+      r2 = _mm256_add_ps(r2, _mm256_mul_ps(dr[d], dr[d]));
+    }
+    const __m256 in = _mm256_and_ps(_mm256_cmp_ps(r2, lim, _CMP_LT_OQ), _mm256_castsi256_ps(live));
+    const auto mask = static_cast<std::uint32_t>(_mm256_movemask_ps(in));
+    const __m256i perm = _mm256_and_si256(
+        _mm256_srlv_epi32(_mm256_set1_epi32(static_cast<int>(kPack8[mask])), shifts), nibble);
+    const __m256i ids = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(b)), iota);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(nl.idx + n), _mm256_permutevar8x32_epi32(ids, perm));
+    for (int d = 0; d < D; ++d) _mm256_storeu_ps(nl.dr[d] + n, _mm256_permutevar8x32_ps(dr[d], perm));
+    _mm256_storeu_ps(nl.r2 + n, _mm256_permutevar8x32_ps(r2, perm));
+    n += static_cast<std::size_t>(__builtin_popcount(mask));
+  }
+  nl.n = n;
+}
 #endif
 
 /// Hands the listed neighbours to the interaction "op", kLanes at a time, with r_ab converted to the op's
@@ -195,12 +256,12 @@ template <int D, bool Moving, class P, class Op, class Acc>
 
 /// Visits the neighbours b inside the support from several contiguous index ranges [r[2i], r[2i+1]):
 /// collects them into one list (so the lane blocks stay full across short ranges), then applies the op.
-/// `avx512`: the CPU has AVX-512F (float positions then use collect_avx512).
+/// `how`: the compaction of float positions (collect_avx512 or collect_avx2 where the CPU has them).
 template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
 [[gnu::always_inline]] inline void for_ranges(const std::array<const P*, D>& xb,
                                               const std::array<std::size_t, 2 * R>& r, std::size_t nranges,
                                               const std::array<P, D>& xa, P rc2, const Op& op, Acc& acc,
-                                              bool avx512 = false) {
+                                              Compaction how = Compaction::Portable) {
   using List = NeighbourList<D, P>;
   List nl;
   for (std::size_t i = 0; i < nranges; ++i) {
@@ -210,8 +271,12 @@ template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
       const std::size_t m = b1 - c0 < List::kChunk ? b1 - c0 : List::kChunk;
 #if defined(__x86_64__) && defined(__GNUC__)
       if constexpr (std::is_same_v<P, float>) {
-        if (avx512) {
+        if (how == Compaction::Avx512) {
           collect_avx512<D>(xb, c0, m, xa, rc2, nl);
+          continue;
+        }
+        if (how == Compaction::Avx2) {
+          collect_avx2<D>(xb, c0, m, xa, rc2, nl);
           continue;
         }
       }
@@ -219,7 +284,7 @@ template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
       collect<D>(xb, c0, m, xa, rc2, nl);
     }
   }
-  (void)avx512;
+  (void)how;
   if (nl.n > 0) apply<D, Moving>(nl, op, acc);
 }
 

@@ -38,9 +38,7 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   p.local_c = c.viscosity_sound_speed == "local";
   p.symplectic = c.integrator == "symplectic";
   p.shepard_every = c.shepard_every;
-#if defined(__x86_64__) && defined(__GNUC__)
-  p.avx512 = __builtin_cpu_supports("avx512f");
-#endif
+  p.compaction = best_compaction();
   return p;
 }
 

@@ -19,10 +19,11 @@ template <int D, bool Moving, class P, class Op, class Acc>
 [[gnu::always_inline]] inline void gather(const Grid<D>& grid, const Rows<D>& rows,
                                           const std::vector<std::uint32_t>& start,
                                           const std::array<const P*, D>& xb, const std::array<P, D>& xa,
-                                          P rc2, const Op& op, Acc& acc, bool avx512 = false) {
+                                          P rc2, const Op& op, Acc& acc,
+                                          Compaction how = Compaction::Portable) {
   Rows<D> rg;
   grid.ranges(rows, start, rg);
-  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, avx512);
+  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, how);
 }
 
 // The rate loop is compiled for AVX-512 and AVX2 besides the portable baseline and the best the CPU supports
@@ -59,7 +60,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   const Source<D, T> fs = source_t<D, T>(f), bs = source_t<D, T>(bd);
   const PairConsts<T> pc(p), pc_wall(p.wall_pairs()), pc_from_wall(p.wall_pairs_from_wall());
   const T rc2 = T(p.rc2);
-  const bool avx512 = p.avx512;
+  const Compaction how = p.compaction;
   EvalStats st;
   Rows<D> rows{};
   for (std::size_t c = lo; c < hi; ++c) {
@@ -72,9 +73,9 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.p_rho2[a], xa);
       op.diffuse = T(p.delta_hc0);
       typename RateOp<D, K, T, General>::Acc s{};
-      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, avx512);
+      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);
       op.src = bs, op.p = pc_wall;
-      gather<D, false>(grid, rows, grid.bstart, bs.x, xa, rc2, op, s, avx512);
+      gather<D, false>(grid, rows, grid.bstart, bs.x, xa, rc2, op, s, how);
       // Body forces in the tank frame: gravity and f_frame = -a_g along x (docs/solver.md, Excitation).
       double amag = 0.0, umag = 0.0, check = 0.0;
       for (int d = 0; d < D; ++d) {
@@ -101,9 +102,9 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     // the liquid's acceleration from these pairs (momentum-consistent probes, docs/solver.md section 3).
     for (std::size_t a = b0; a < b1; ++a) {
       std::array<T, D> xa;
-      const auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.p_rho2[a], xa);
+      auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.p_rho2[a], xa);
       typename RateOp<D, K, T, General>::Acc s{};
-      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, avx512);
+      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);
       bd.drho[a] = lane_sum(s.cont);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
       st.wall_fx += p.mass_b * lane_sum(s.acc[0]);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "pairs.hpp"
@@ -101,7 +102,7 @@ struct RecordOp {
 };
 
 // The float pair loop's neighbour list on the given path equals a brute-force search in the same arithmetic.
-void check_float_lists(bool avx512) {
+void check_float_lists(Compaction how) {
   SimulationConfig c;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.4,H=0.5");
   c.fill = 0.3;
@@ -115,8 +116,9 @@ void check_float_lists(bool avx512) {
   s.equation_of_state();  // fills the float position mirrors
   const Source<3, float> fs = source_f(s.f);
   const float rc2 = static_cast<float>(s.p.rc2);
-  if (avx512 && !s.p.avx512)
-    slosh::test::skip_case("this CPU has no AVX-512: its compaction path cannot run");
+  const char* name = how == Compaction::Avx512 ? "AVX-512" : how == Compaction::Avx2 ? "AVX2" : "portable";
+  if (how > best_compaction())
+    slosh::test::skip_case(std::string("this CPU has no ") + name + ": its compaction path cannot run");
   std::size_t total = 0, mismatches = 0, geometry = 0;
   for (std::size_t a = 0; a < s.f.n; ++a) {
     std::array<float, 3> xa{};
@@ -127,7 +129,7 @@ void check_float_lists(bool avx512) {
     s.grid.rows(cell, rows);
     s.grid.ranges(rows, s.grid.fstart, rg);
     RecordOp::Acc acc;
-    for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, avx512);
+    for_ranges<3, true, Grid<3>::kRows>(fs.x, rg, Grid<3>::kRows, xa, rc2, RecordOp{}, acc, how);
     // Brute force in the same float arithmetic: r_ab = x_a - x_b by component, r^2 summed x, y, z.
     std::vector<std::size_t> want;
     for (std::size_t b = 0; b < s.f.n; ++b) {
@@ -148,8 +150,8 @@ void check_float_lists(bool avx512) {
       if (!ok) ++geometry;
     }
   }
-  std::printf("float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab\n",
-              avx512 ? "AVX-512" : "portable", s.f.n, total, mismatches, geometry);
+  std::printf("float neighbours (%s): %zu particles, %zu pairs, %zu lists differ, %zu wrong r_ab\n", name,
+              s.f.n, total, mismatches, geometry);
   CHECK(total > 50 * s.f.n);  // a full 3D neighbourhood: not vacuous
   CHECK(mismatches == 0);
   CHECK(geometry == 0);
@@ -158,9 +160,13 @@ void check_float_lists(bool avx512) {
 }  // namespace
 
 TEST_CASE("neighbours: the float pair loop's list (portable compaction) equals brute force") {
-  check_float_lists(false);
+  check_float_lists(Compaction::Portable);
+}
+
+TEST_CASE("neighbours: the float pair loop's list (AVX2 compaction) equals brute force") {
+  check_float_lists(Compaction::Avx2);
 }
 
 TEST_CASE("neighbours: the float pair loop's list (AVX-512 compaction) equals brute force") {
-  check_float_lists(true);
+  check_float_lists(Compaction::Avx512);
 }
