@@ -2,7 +2,8 @@
 # Validation: the smoke study.
 slosh_add_test(test_pipeline_dag SOURCES test_dag.cpp test_dag_degraded.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_dag_shared SOURCES test_dag_shared.cpp LIBS slosh::pipeline_dag LABEL unit)
-slosh_add_test(test_pipeline_analysis SOURCES test_analysis.cpp LIBS slosh::pipeline_analysis LABEL unit)
+slosh_add_test(test_pipeline_analysis SOURCES test_analysis.cpp test_damped_fit.cpp LIBS slosh::pipeline_analysis
+               LABEL unit)
 slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline_study
                LABEL unit)
 # SimulationConfig's field table against to_json, the simulate options (through the executable) and the

@@ -5,6 +5,7 @@
 // settings.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -177,10 +178,47 @@ void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std
   out.rows.push_back(q);
 }
 
+/// Three more estimates of each run's damping, independent of the zero crossings of one probe: damped-
+/// sinusoid fits (least squares) to the base shear and to the antisymmetric wall elevation at 2h, and the
+/// decay of the kinetic energy's half-period peaks, all over t >= T1/2 (reported; they should agree).
+void damping_rows(const analysis::Probes& pr, double T1, const DecayFit& fit, double dx,
+                  std::vector<Row>& rows) {
+  std::vector<double> t, shear, eta, ke;
+  const auto a = antisymmetric(pr);
+  for (std::size_t i = 0; i < pr.t.size(); ++i)
+    if (pr.t[i] >= 0.5 * T1)
+      t.push_back(pr.t[i]), shear.push_back(pr.shear[i]), eta.push_back(a[i]), ke.push_back(pr.ke[i]);
+  const double Tg = std::isfinite(fit.period) ? fit.period : T1;
+  const double zg = std::isfinite(fit.damping) ? fit.damping : 0.05;
+  const std::string src = "water 0.5 % (docs/solver.md §1 'Numerical damping'): reported, numerical damping";
+  std::vector<double> all{fit.damping};
+  for (const auto& [what, y] :
+       {std::pair{"the base shear", &shear}, std::pair{"the wall elevation at 2h", &eta}}) {
+    const auto f = fit_damped_sinusoid(t, *y, Tg, zg);
+    Row r = info_row(fmt::format("damping ratio, damped-sinusoid fit to {}, dx = {} m", what, dx), f.damping,
+                     0.005, "", src);
+    r.note = fmt::format("{}: period {:.4f} +- {:.4f} s, zeta +- {:.4f}, rms residual {:.1f} % of max",
+                         f.converged ? "converged" : "NOT converged", f.period, f.period_se, f.damping_se,
+                         100 * f.rms_residual);
+    rows.push_back(r);
+    all.push_back(f.damping);
+  }
+  const auto e = fit_energy_decay(t, ke, Tg);
+  Row r = info_row(fmt::format("damping ratio, decay of the kinetic energy's peaks, dx = {} m", dx),
+                   e.damping, 0.005, "", src);
+  r.note = fmt::format("{} half-period peaks", e.peaks);
+  rows.push_back(r);
+  all.push_back(e.damping);
+  const auto [lo, hi] = std::minmax_element(all.begin(), all.end());
+  rows.push_back(info_row(fmt::format("spread of the four damping estimates (max - min), dx = {} m", dx),
+                          *hi - *lo, 0.0, "", "the four estimates of one run should agree (reported)"));
+}
+
 CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
   CaseOutput out;
   std::vector<DecayFit> fits;
   std::vector<double> t_lin;
+  std::vector<Row> extra;
   auto& fig = out.figure.emplace();
   fig.title = fmt::format("Free decay of a released first-mode tilt, {}D {}, fill {} m, A = {} m", s.dim,
                           s.tank, s.fill, s.amplitude);
@@ -192,6 +230,7 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
     const SimRun& r = env.sim(sim_id(cfg, "decay"));
     fits.push_back(fit_released_tilt(r.probes, sph::linear_period(cfg), s.hysteresis));
     t_lin.push_back(sph::linear_period(cfg));
+    damping_rows(r.probes, t_lin.back(), fits.back(), dx, extra);
     p.series.push_back(series(fmt::format("SPH dx = {} m", dx), r.probes.t, antisymmetric(r.probes)));
     sph::mass_rows(r, out.rows, fmt::format("dx = {} m", dx));
     res.push_back({{"dx_m", dx},
@@ -201,6 +240,7 @@ CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
                    {"wall_s", r.wall_s}});
   }
   decay_rows(s, fits, t_lin, out);
+  out.rows.insert(out.rows.end(), extra.begin(), extra.end());
   // The linear response with the finest run's measured damping, for the eye.
   const double zf = std::isfinite(fits.back().damping) ? fits.back().damping : 0.0;
   const double w = 2 * kPi / t_lin.back();

@@ -15,6 +15,8 @@ namespace slosh::pipeline::verify {
 using analysis::antisymmetric;
 using analysis::DecayFit;
 using analysis::finite_or_null;
+using analysis::fit_damped_sinusoid;
+using analysis::fit_energy_decay;
 using analysis::fit_free_decay;
 using analysis::fit_power_law;
 using analysis::fit_released_tilt;

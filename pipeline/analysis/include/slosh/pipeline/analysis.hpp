@@ -76,6 +76,29 @@ struct DecayFit {
 /// oscillator, y = A exp(-zeta w t) cos(w_d t)).
 DecayFit fit_free_decay(const std::vector<double>& t, const std::vector<double>& y, double hysteresis = 0.1);
 
+/// Least-squares damped sinusoid y = exp(-sigma tau) (a cos w tau + b sin w tau) + c, tau = t - t.front()
+/// (GSL gsl_multifit_nlinear, trust region, analytic Jacobian), started from `period` and `damping` with a,
+/// b, c by linear least squares. period = 2 pi / w, damping zeta = sigma / sqrt(sigma^2 + w^2) (exact for a
+/// damped linear oscillator); standard errors from the covariance scaled by the residual variance.
+struct SinusoidFit {
+  double period = kNaN, damping = kNaN, amplitude = kNaN, offset = kNaN;
+  double period_se = kNaN, damping_se = kNaN;
+  double rms_residual = kNaN;  ///< rms of the residual over max|y|
+  std::size_t iterations = 0;
+  bool converged = false;
+};
+SinusoidFit fit_damped_sinusoid(const std::vector<double>& t, const std::vector<double>& y, double period,
+                                double damping);
+
+/// Damping from the sloshing energy: the kinetic energy peaks once per half period (as the surface passes
+/// level, where a linear standing wave's energy is all kinetic) and decays as exp(-2 sigma t); ln(peak)
+/// fitted by least squares, zeta = sigma / sqrt(sigma^2 + (2 pi / period)^2).
+struct EnergyDecay {
+  double damping = kNaN;
+  std::size_t peaks = 0;
+};
+EnergyDecay fit_energy_decay(const std::vector<double>& t, const std::vector<double>& e, double period);
+
 /// Glob match of the whole text with * (any run) and ? (any one character).
 bool glob_match(const std::string& pattern, const std::string& text);
 /// How --only selects ids: a glob when the pattern has * or ?, else a substring ("kobe" selects every
