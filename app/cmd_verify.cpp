@@ -69,7 +69,7 @@ void add_verify_commands(CLI::App& app) {
       "OUT/verify.json and OUT/verify.html; exits 1 if any case fails. Cases needing the shared data\n"
       "(SLOSH_SHARED_DIR or --shared) are reported as skipped when it is absent.\n"
       "Examples:\n"
-      "  slosh verify                                  # quick level (CI, a few minutes on 2 cores)\n"
+      "  slosh verify                                  # quick level (CI; about 15 min on 2 cores)\n"
       "  slosh verify --level full --out verify-full   # finer resolutions (up to 2 h)\n"
       "  slosh verify --only 'sph.box2d*' --list       # which cases a pattern selects");
   c->add_option("--level", args->level, "quick (CI) or full (finer resolutions)")

@@ -102,6 +102,8 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     // the liquid's acceleration from these pairs (momentum-consistent probes, docs/solver.md section 3).
     for (std::size_t a = b0; a < b1; ++a) {
       std::array<T, D> xa;
+      // Not const: with a const op GCC 12 left this lane loop scalar in the AVX2 clone (perf: 17 % of the
+      // rate loop's samples in scalar float math before, 6 % after).
       auto op = op_at<D, K, T, General, false>(pc_from_wall, sim.ker, fs, bs, a, bd.p_rho2[a], xa);
       typename RateOp<D, K, T, General>::Acc s{};
       gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);

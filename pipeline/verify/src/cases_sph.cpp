@@ -210,8 +210,10 @@ void damping_rows(const analysis::Probes& pr, double T1, const DecayFit& fit, do
   rows.push_back(r);
   all.push_back(e.damping);
   const auto [lo, hi] = std::minmax_element(all.begin(), all.end());
+  const bool finite = std::all_of(all.begin(), all.end(), [](double z) { return std::isfinite(z); });
   rows.push_back(info_row(fmt::format("spread of the four damping estimates (max - min), dx = {} m", dx),
-                          *hi - *lo, 0.0, "", "the four estimates of one run should agree (reported)"));
+                          finite ? *hi - *lo : kNaN, 0.0, "",
+                          "the four estimates of one run should agree (reported)"));
 }
 
 CaseOutput run_decay(const CaseEnv& env, const DecaySpec& s) {
