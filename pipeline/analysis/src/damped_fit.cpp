@@ -58,6 +58,8 @@ template <class T, void (*Free)(T*)>
 using Owned = std::unique_ptr<T, Deleter<T, Free>>;
 using Vector = Owned<gsl_vector, gsl_vector_free>;
 using Matrix = Owned<gsl_matrix, gsl_matrix_free>;
+using LinearWorkspace = Owned<gsl_multifit_linear_workspace, gsl_multifit_linear_free>;
+using NonlinearWorkspace = Owned<gsl_multifit_nlinear_workspace, gsl_multifit_nlinear_free>;
 
 // a, b, c by linear least squares at fixed sigma and w (the starting point of the nonlinear fit).
 bool linear_start(const Samples& s, double sg, double w, gsl_vector* x) {
@@ -71,8 +73,7 @@ bool linear_start(const Samples& s, double sg, double w, gsl_vector* x) {
     gsl_matrix_set(X.get(), i, 2, 1.0);
     gsl_vector_set(y.get(), i, (*s.y)[i]);
   }
-  std::unique_ptr<gsl_multifit_linear_workspace, void (*)(gsl_multifit_linear_workspace*)> ws(
-      gsl_multifit_linear_alloc(n, 3), gsl_multifit_linear_free);
+  LinearWorkspace ws(gsl_multifit_linear_alloc(n, 3));
   double chisq = 0;
   if (gsl_multifit_linear(X.get(), y.get(), c.get(), cov.get(), &chisq, ws.get()) != GSL_SUCCESS)
     return false;
@@ -110,20 +111,18 @@ SinusoidFit fit_damped_sinusoid(const std::vector<double>& t, const std::vector<
   if (n < 2 * p || !(period > 0) || !std::isfinite(damping)) return r;
   const std::vector<double> tt(t.begin(), t.begin() + static_cast<long>(n)),
       yy(y.begin(), y.begin() + static_cast<long>(n));
-  // No oscillation to fit (a flat or non-finite signal): GSL's default error handler would abort on the
-  // singular Jacobian, so say NaN here.
   const auto bad = [](double v) { return !std::isfinite(v); };
   if (std::any_of(tt.begin(), tt.end(), bad) || std::any_of(yy.begin(), yy.end(), bad)) return r;
   Samples s{&tt, &yy, tt.front()};
   const double w0 = 2 * kPi / period, z0 = std::clamp(damping, 0.0, 0.9);
   Vector x(gsl_vector_alloc(p));
   if (!linear_start(s, z0 * w0 / std::sqrt(1 - z0 * z0), w0, x.get())) return r;
+  // No oscillation to fit (a flat signal): its Jacobian is singular and GSL's default error handler aborts.
   if (!(std::hypot(gsl_vector_get(x.get(), 0), gsl_vector_get(x.get(), 1)) > 1e-12 * max_abs(yy))) return r;
   gsl_multifit_nlinear_fdf fdf{};
   fdf.f = residual, fdf.df = jacobian, fdf.fvv = nullptr, fdf.n = n, fdf.p = p, fdf.params = &s;
   gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
-  std::unique_ptr<gsl_multifit_nlinear_workspace, void (*)(gsl_multifit_nlinear_workspace*)> ws(
-      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, n, p), gsl_multifit_nlinear_free);
+  NonlinearWorkspace ws(gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, n, p));
   gsl_multifit_nlinear_init(x.get(), &fdf, ws.get());
   int info = 0;
   // xtol 1e-10: the parameters to 10 significant digits; gtol at GSL's recommended eps^(1/3).
