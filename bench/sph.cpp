@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
                 c.dim, c.kernel.c_str());
     std::printf("particles: %zu\nliquid_particles: %zu\nboundary_particles: %zu\n", r.particles.total(),
                 r.particles.fluid, r.particles.boundary);
+    std::printf("compaction: %s\n", r.compaction);
     std::printf("threads: %d\nsteps: %d\nwall_s: %.3f\nsteps_per_s: %.3f\n", r.threads, r.steps, r.wall_s,
                 sps);
     std::printf("particle_steps_per_s: %.4g\n", sps * static_cast<double>(r.particles.total()));

@@ -55,6 +55,7 @@ BenchReport bench(const SimulationConfig& cfg, int steps) {
   r.particles = {sim.f.n, sim.bd.n};
   r.steps = steps;
   r.threads = max_threads();
+  r.compaction = detail::to_string(sim.p.compaction);
   auto ag = [&](double t) { return cfg.excitation.at(t + cfg.start); };
   sim.advance(sim.dt, ag(sim.t), ag(sim.t + 0.5 * sim.dt));  // warm-up (first_dt)
   sim.dt = sim.cfl_dt();

@@ -22,6 +22,10 @@ namespace slosh::solver::detail {
 /// the same list in the same order; the vector ones run only where the CPU has the instructions.
 enum class Compaction { Portable, Avx2, Avx512 };
 
+inline const char* to_string(Compaction c) {
+  return c == Compaction::Avx512 ? "avx512" : c == Compaction::Avx2 ? "avx2" : "portable";
+}
+
 /// The best compaction this CPU runs.
 inline Compaction best_compaction() {
 #if defined(__x86_64__) && defined(__GNUC__)

@@ -116,7 +116,7 @@ void check_float_lists(Compaction how) {
   s.equation_of_state();  // fills the float position mirrors
   const Source<3, float> fs = source_f(s.f);
   const float rc2 = static_cast<float>(s.p.rc2);
-  const char* name = how == Compaction::Avx512 ? "AVX-512" : how == Compaction::Avx2 ? "AVX2" : "portable";
+  const char* name = to_string(how);
   if (how > best_compaction())
     slosh::test::skip_case(std::string("this CPU has no ") + name + ": its compaction path cannot run");
   std::size_t total = 0, mismatches = 0, geometry = 0;

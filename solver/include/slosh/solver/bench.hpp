@@ -16,6 +16,7 @@ struct BenchReport {
   int evaluations_per_step = 2;       ///< rate evaluations per step (2 for both integrators)
   double bytes_per_particle = 0.0;    ///< measured from the allocated arrays
   int threads = 0;
+  const char* compaction = "";  ///< the float neighbour list's compaction on this CPU: avx512, avx2, portable
 };
 
 /// Runs `steps` steps of `config` (after one untimed warm-up step) in memory.
