@@ -131,6 +131,10 @@ RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::ato
         h = 0.5 * remaining;
       std::optional<detail::ProbeRow> before;
       if (files.probe_due_by(bk, land ? cfg.duration : sim.t + h)) {
+        // Sorted afresh, so that the sample does not depend on when the grid was last sorted: a resumed run
+        // starts from a grid the checkpoint does not hold. The step's own sort (begin_step) is stable, so the
+        // trajectory is unchanged.
+        sim.sort_fluid(false);
         detail::HealthRow unused;
         before = detail::measure<D>(sim, ag(sim.t), unused);
       }

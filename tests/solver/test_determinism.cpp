@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -81,6 +82,34 @@ TEST_CASE("determinism: an interrupted run resumed from its checkpoint equals th
   auto other = part;
   other.alpha = 0.2;
   CHECK_THROWS_WITH_AS(run_simulation(other), doctest::Contains("different physics"), slosh::InputError);
+  std::filesystem::remove_all(full.out_dir);
+  std::filesystem::remove_all(part.out_dir);
+}
+
+TEST_CASE(
+    "determinism: resumed just before a step that holds an output time, the run equals the uninterrupted "
+    "run") {
+  // The output row inside that first step is interpolated from a sample taken at the step's start, on the
+  // grid as the resumed run finds it (the checkpoint holds particles, not the grid).
+  auto full = tiny(2, "full-straddle");
+  auto part = tiny(2, "part-straddle");
+  const auto sf = run_simulation(full);
+  std::atomic<bool> cancel{false};
+  double stopped_at = -1.0;
+  run_simulation(
+      part,
+      [&](const Progress& p) {
+        if (cancel || p.t < 0.5 * part.duration) return;
+        // The next output time lies inside the next step (about as long as this one), not on its ends.
+        const double gap = std::ceil(p.t / part.output_dt) * part.output_dt - p.t;
+        if (gap > 0.1 * p.step_dt && gap < 0.9 * p.step_dt) cancel = true, stopped_at = p.t;
+      },
+      &cancel);
+  REQUIRE(stopped_at > 0.0);
+  part.resume = true;
+  const auto sr = run_simulation(part);
+  std::printf("resume: interrupted at t = %.6f s, next output inside the next step\n", stopped_at);
+  CHECK(slosh::test::file_bytes(sf.probes_csv) == slosh::test::file_bytes(sr.probes_csv));
   std::filesystem::remove_all(full.out_dir);
   std::filesystem::remove_all(part.out_dir);
 }
