@@ -1,4 +1,5 @@
 // `slosh simulate`: the SPH solver's command line, one option per field of SimulationConfig's table.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -24,6 +25,8 @@ struct SimulateArgs {
   solver::SimulationConfig cfg;
   std::string tank = solver::SimulationConfig{}.tank.spec(), motion, scale_pga;
   bool count_only = false, paper_counts = false, force = false;
+  /// The config fields whose options were given (the formulation's settings skip them).
+  std::vector<std::string> given;
 };
 
 namespace fs = std::filesystem;
@@ -137,6 +140,14 @@ void run_simulate(SimulateArgs& a) {
   }
   auto& c = a.cfg;
   c.tank = Tank::parse(a.tank);
+  const auto given = [&](std::string_view f) {
+    return std::find(a.given.begin(), a.given.end(), f) != a.given.end();
+  };
+  std::string set;
+  for (const auto& s : solver::apply_formulation(c, given))
+    set += fmt::format("{}{} = {}", set.empty() ? "" : ", ", s.field, s.value);
+  if (!set.empty() && !c.quiet)
+    std::fprintf(stderr, "formulation %s: %s\n", c.formulation.c_str(), set.c_str());
   if (a.count_only) {
     print_estimate(c);
     return;
@@ -233,7 +244,11 @@ void add_solver_commands(CLI::App& app) {
                 "print particle counts and the memory estimate, do not run");
   sub->add_flag("--paper-counts", args->paper_counts,
                 "print the paper's four tanks' particle counts at dx = 0.05 m");
-  sub->callback([args] { run_simulate(*args); });
+  sub->callback([args, sub] {
+    for (const auto& f : solver::config_fields())
+      if (sub->get_option(f.option())->count() > 0) args->given.emplace_back(f.name);
+    run_simulate(*args);
+  });
 }
 
 }  // namespace slosh::app

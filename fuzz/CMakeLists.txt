@@ -45,9 +45,9 @@ slosh_fuzz_target(record_text fuzz_record.cpp LIBS slosh::spectra DEFINE SLOSH_F
 slosh_fuzz_target(tank fuzz_tank.cpp)
 slosh_fuzz_target(periods fuzz_periods.cpp LIBS slosh::spectra)
 # The excitation and study parsers, from their sources: solver/src/config*.cpp (Excitation::parse,
-# SimulationConfig::validate and its field table, which the study's solver keys also come from) and the
-# study-file sources of slosh::pipeline_study.
-set(config_sources config.cpp config_fields.cpp config_fields_physics.cpp)
+# SimulationConfig::validate and its field table, which the study's solver keys also come from, and the
+# named formulations) and the study-file sources of slosh::pipeline_study.
+set(config_sources config.cpp config_fields.cpp config_fields_physics.cpp formulation.cpp)
 list(TRANSFORM config_sources PREPEND ${PROJECT_SOURCE_DIR}/solver/src/)
 slosh_fuzz_target(excitation fuzz_excitation.cpp SOURCES ${config_sources}
                   LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -50,9 +50,15 @@ Excitation Excitation::parse(std::string_view text) {
   if (kv["f"].empty() || *end != '\0' || !(f > 0.0) || !(f <= 100.0))
     throw InputError(fmt::format("motion '{}': f must be a frequency in (0, 100] Hz", text));
   for (const auto& [k, v] : kv)
-    if (k != "a0" && k != "f")
-      throw InputError(fmt::format("motion '{}': unknown key '{}' (a0, f)", text, k));
+    if (k != "a0" && k != "f" && k != "cycles")
+      throw InputError(fmt::format("motion '{}': unknown key '{}' (a0, f, cycles)", text, k));
   Excitation e = harmonic(a0, f);
+  if (kv.count("cycles")) {
+    const double n = std::strtod(kv["cycles"].c_str(), &end);
+    if (kv["cycles"].empty() || *end != '\0' || !(n > 0.0) || !(n <= 1e6))
+      throw InputError(fmt::format("motion '{}': cycles must be a positive number of cycles", text));
+    e.cycles = n;
+  }
   e.label = std::string(text);
   return e;
 }
@@ -62,6 +68,7 @@ double Excitation::at(double t) const {
     case Kind::None:
       return 0.0;
     case Kind::Harmonic:
+      if (cycles > 0.0 && frequency * t >= cycles) return 0.0;  // a pulse of `cycles` cycles from rest
       return a0 * std::sin(2.0 * kPi * frequency * t);
     case Kind::Record:
       return record.at(record.t0 + t);
@@ -74,7 +81,7 @@ double Excitation::peak(double t0, double t1) const {
     case Kind::None:
       return 0.0;
     case Kind::Harmonic:
-      return std::abs(a0);
+      return cycles > 0.0 && frequency * t0 >= cycles ? 0.0 : std::abs(a0);
     case Kind::Record: {
       double m = 0.0;
       for (std::size_t i = 0; i < record.size(); ++i) {
@@ -110,15 +117,17 @@ namespace {
 nlohmann::json motion_detail(const Excitation& e) {
   double sum = 0.0;
   for (double v : e.record.values) sum += v;
-  return {{"kind", e.kind == Excitation::Kind::None       ? "none"
-                   : e.kind == Excitation::Kind::Harmonic ? "harmonic"
-                                                          : "record"},
-          {"a0_m_s2", e.a0},
-          {"frequency_hz", e.frequency},
-          {"samples", e.record.size()},
-          {"dt_s", e.record.dt},
-          {"t0_s", e.record.t0},
-          {"sum_m_s2", fmt::format("{:.17g}", sum)}};
+  nlohmann::json j = {{"kind", e.kind == Excitation::Kind::None       ? "none"
+                               : e.kind == Excitation::Kind::Harmonic ? "harmonic"
+                                                                      : "record"},
+                      {"a0_m_s2", e.a0},
+                      {"frequency_hz", e.frequency},
+                      {"samples", e.record.size()},
+                      {"dt_s", e.record.dt},
+                      {"t0_s", e.record.t0},
+                      {"sum_m_s2", fmt::format("{:.17g}", sum)}};
+  if (e.cycles > 0.0) j["cycles"] = e.cycles;  // only for a pulse: a continuous motion's hashes are unchanged
+  return j;
 }
 
 template <class T>

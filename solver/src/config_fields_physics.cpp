@@ -15,6 +15,16 @@ using C = SimulationConfig;
 
 std::vector<ConfigField> kernel_and_state_fields() {
   return {
+      {.name = "formulation",
+       .member = &C::formulation,
+       .json = "formulation",
+       .help =
+           "a named set of the settings below: paper (the SPHysics defaults) | accurate (Adami walls with "
+           "free slip, Fourtakas delta-SPH, Wendland C2 at h = 1.59 dx, c0 = 15 sqrt(gD): docs/solver.md "
+           "section 8); an option given explicitly overrides its setting",
+       .check = one_of({"paper", "accurate"}, "must be 'paper' or 'accurate'"),
+       // The set only chooses the other fields' values, which are hashed themselves.
+       .affects = Affects::Nothing},
       {.name = "kernel",
        .member = &C::kernel,
        .json = "kernel",
@@ -114,6 +124,12 @@ std::vector<ConfigField> correction_fields() {
        .json = "delta",
        .help = "delta-SPH density diffusion (Molteni & Colagrossi 2009), 0 = off",
        .check = in_range(0, 1, "must be in [0, 1] (0 = off)")},
+      {.name = "density_diffusion",
+       .member = &C::density_diffusion,
+       .json = "density_diffusion",
+       .help = "the diffused density difference: molteni-colagrossi (rho_a - rho_b) | fourtakas (minus its "
+               "hydrostatic part, Fourtakas et al. 2019)",
+       .check = one_of({"molteni-colagrossi", "fourtakas"}, "must be 'molteni-colagrossi' or 'fourtakas'")},
       {.name = "shepard_every",
        .member = &C::shepard_every,
        .json = "shepard_every",
@@ -167,10 +183,16 @@ std::vector<ConfigField> step_fields() {
        .check = positive("must be positive, s"),
        .study = StudyUse::Default,
        .study_note = kStudyRunsDefault},
+      {.name = "boundary",
+       .member = &C::boundary,
+       .json = "boundary",
+       .help = "wall model: dynamic (Crespo et al. 2007, the paper's) | adami (Adami, Hu & Adams 2012: wall "
+               "pressure extrapolated from the liquid)",
+       .check = one_of({"dynamic", "adami"}, "must be 'dynamic' or 'adami'")},
       {.name = "boundary_layers",
        .member = &C::boundary_layers,
        .json = "boundary_layers",
-       .help = "dynamic boundary layers (1 .. ceil(2h/dx))",
+       .help = "boundary particle layers (1 .. ceil(2h/dx))",
        .also =
            [](const C& c) {
              const int max_layers = static_cast<int>(std::ceil(2.0 * c.smoothing_length() / c.dx - 1e-9));

@@ -47,11 +47,14 @@ struct Params {
   double wall_visc = 1.0;  ///< factor on alpha and nu4 for liquid-wall pairs
   double delta_hc0 = 0.0;  ///< delta h c0 (Molteni & Colagrossi 2009), 0 = off
   double xsph = 0.0;
-  double tensile = 0.0;  ///< 1 = Monaghan (2000) tensile correction on
-  double inv_wdp = 0.0;  ///< 1 / W(dp), dp = h / 1.5
+  double xsph_pair = 1.0;  ///< factor on a pair's XSPH term: 0 for liquid-wall pairs with free-slip walls
+  double tensile = 0.0;    ///< 1 = Monaghan (2000) tensile correction on
+  double inv_wdp = 0.0;    ///< 1 / W(dp), dp = h / 1.5
   double cfl = 0.2;
   bool local_c = true;
   bool symplectic = false;
+  bool adami = false;      ///< boundary "adami": wall pressures from the liquid each evaluation (walls.cpp)
+  bool fourtakas = false;  ///< density diffusion minus its hydrostatic part (Fourtakas et al. 2019)
   Compaction compaction = Compaction::Portable;  ///< the float neighbour search's path (the CPU's best)
   int shepard_every = 30;
   KernelKind kernel = KernelKind::CubicSpline;
@@ -61,6 +64,7 @@ struct Params {
     Params w = *this;
     w.alpha *= wall_visc, w.nu4 *= wall_visc;
     w.mass = mass_b;
+    if (adami) w.xsph_pair = 0.0;  // free slip: no XSPH smoothing towards the wall's zero velocity
     return w;
   }
   /// The same pair seen from the boundary particle (its density rate; the force on it is mass_b times its
@@ -372,7 +376,7 @@ inline double tensile_r(double p_rho2) { return p_rho2 > 0.0 ? 0.01 * p_rho2 : -
 /// The run constants the rate op needs, in its arithmetic type.
 template <class T>
 struct PairConsts {
-  T mass, h, eta2, alpha, nu4, tensile, inv_wdp;
+  T mass, h, eta2, alpha, nu4, tensile, inv_wdp, xsph_pair;
   explicit PairConsts(const Params& p)
       : mass(T(p.mass)),
         h(T(p.h)),
@@ -380,7 +384,8 @@ struct PairConsts {
         alpha(T(p.alpha)),
         nu4(T(p.nu4)),
         tensile(T(p.tensile)),
-        inv_wdp(T(p.inv_wdp)) {}
+        inv_wdp(T(p.inv_wdp)),
+        xsph_pair(T(p.xsph_pair)) {}
 };
 
 /// Rates of particle a (liquid, or boundary with va = 0): continuity, momentum, XSPH, thermal energy and the
@@ -397,6 +402,11 @@ struct RateOp {
   std::array<T, D> va{};
   T rhoa = 0, p_rho2_a = 0, csa = 0, ra = 0;
   T diffuse = 0;  ///< delta h c0 for liquid-liquid pairs, 0 otherwise
+  /// Fourtakas et al. (2019): the hydrostatic density difference rho^H_a - rho^H_b = hydro . r_ab, hydro =
+  /// rho0 b / c0^2 for the tank frame's body force b = (-a_g, [0,] -g), kg/m^4: their pairwise
+  /// rho0 ((1 + rho0 b.r_ab / B)^(1/gamma) - 1) to first order (docs/solver.md section 8); 0 = Molteni &
+  /// Colagrossi.
+  std::array<T, D> hydro{};
   struct Acc {
     T acc[D][kLanes] = {}, xs[D][kLanes] = {}, cont[kLanes] = {}, de[kLanes] = {}, mu[kLanes] = {};
   };
@@ -435,12 +445,14 @@ struct RateOp {
     const T mF = m * F;
     const T coef = mF * (pp + pi + tens);
     const T lam = General ? p.nu4 * mF * r2 * inv_rsum * inv_r2e : T(0);
-    const T xw = T(2) * m * W * inv_rsum;  // m W / rho_bar
+    const T xw = T(2) * m * W * inv_rsum * p.xsph_pair;  // m W / rho_bar
     for_dims<D>([&](auto d) {
       s.acc[d][j] += -coef * dr[d] + lam * dv[d];
       s.xs[d][j] -= xw * dv[d];
     });
-    s.cont[j] += mF * vr + (General && Moving ? diffuse * T(2) * (rhoa - rb) * mF / rb : T(0));
+    T drho = rhoa - rb;
+    if constexpr (General && Moving) for_dims<D>([&](auto d) { drho -= hydro[d] * dr[d]; });
+    s.cont[j] += mF * vr + (General && Moving ? diffuse * T(2) * drho * mF / rb : T(0));
     s.de[j] += T(0.5) * mF * (pp + pi) * vr;
     const T amu = in ? std::abs(muab) : T(0);
     s.mu[j] = s.mu[j] > amu ? s.mu[j] : amu;
@@ -481,6 +493,25 @@ struct InterpOp {
     const double vw = in ? ker.template w_in<K>(std::sqrt(r2)) * p.mass / rb : 0.0;
     s.vol[j] += vw;
     s.pv[j] += vw * src.p_rho2[b] * rb * rb;
+  }
+};
+
+/// Sums of the wall pressure of Adami, Hu & Adams (2012, eq. 27) at a boundary particle w from the liquid f
+/// around it: w = sum W_wf, pw = sum P_f W_wf, rw = sum rho_f (x_w - x_f) W_wf by component.
+template <int D, KernelKind K>
+struct WallPressureOp {
+  Kernel<D> ker;
+  Source<D> src;
+  struct Acc {
+    double w[kLanes] = {}, pw[kLanes] = {}, rw[D][kLanes] = {};
+  };
+  template <bool Moving>
+  [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D>& dr,
+                                          double r2) const {
+    const double W = in ? ker.template w_in<K>(std::sqrt(r2)) : 0.0, rb = src.rho[b];
+    s.w[j] += W;
+    s.pw[j] += W * src.p_rho2[b] * rb * rb;
+    for_dims<D>([&](auto d) { s.rw[d][j] += W * rb * dr[d]; });
   }
 };
 

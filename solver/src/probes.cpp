@@ -123,6 +123,7 @@ template <int D>
 ProbeRow measure(Sim<D>& s, double ag, HealthRow& health) {
   s.ensure_grid(false);
   s.equation_of_state();
+  s.wall_state(ag);
   ProbeRow row;
   row.t = s.t;
   row.ag = ag;

@@ -30,6 +30,8 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   p.nu4 = laminar ? 4.0 * c.nu : 0.0;
   p.wall_visc = c.viscosity_wall_factor;
   p.delta_hc0 = c.delta * p.h * p.c0;
+  p.fourtakas = c.density_diffusion == "fourtakas";
+  p.adami = c.boundary == "adami";
   p.xsph = c.xsph;
   p.kernel = parse_kernel(c.kernel);
   const bool tensile = c.tensile == "on" || (c.tensile == "auto" && p.kernel == KernelKind::CubicSpline);
@@ -206,18 +208,18 @@ void Sim<D>::sort_fluid(bool mid_step) {
 }
 
 template <int D>
+void Sim<D>::eos(double rho, double& p_rho2, float* rec) const {
+  p_rho2 = pressure(rho) / (rho * rho);
+  // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2) = c0 (rho/rho0)^3 for gamma = 7 (SPHysics).
+  const double r = rho * (1.0 / p.rho0), c0 = p.c0;
+  const double cs =
+      p.local_c ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0;
+  rec[kRecRho] = static_cast<float>(rho), rec[kRecPRho2] = static_cast<float>(p_rho2);
+  rec[kRecCs] = static_cast<float>(cs), rec[3] = 0.0f;
+}
+
+template <int D>
 void Sim<D>::equation_of_state() {
-  const double c0 = p.c0, inv_rho0 = 1.0 / p.rho0;
-  const bool local = p.local_c;
-  auto eos = [&](double rho, double& p_rho2, float* rec) {
-    p_rho2 = pressure(rho) / (rho * rho);
-    // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2) = c0 (rho/rho0)^3 for gamma = 7 (SPHysics).
-    const double r = rho * inv_rho0;
-    const double cs =
-        local ? (p.gamma == 7.0 ? c0 * r * r * r : c0 * std::pow(r, 0.5 * (p.gamma - 1.0))) : c0;
-    rec[kRecRho] = static_cast<float>(rho), rec[kRecPRho2] = static_cast<float>(p_rho2);
-    rec[kRecCs] = static_cast<float>(cs), rec[3] = 0.0f;
-  };
   // The single-precision mirrors of the pair loop are refreshed here, before every rate evaluation.
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {

@@ -44,6 +44,23 @@ struct ForceWindow {
   double peak_abs() const { return std::max(std::abs(hi), std::abs(lo)); }
 };
 
+template <int D>
+using Rows = std::array<std::size_t, 2 * Grid<D>::kRows>;
+
+/// Runs op over the neighbour rows of one cell, from the particles indexed by `start` (fstart or bstart).
+/// (Cutting the rows per particle to the sphere of reach halves the candidates but measured 15 % slower:
+/// short ranges.)
+template <int D, bool Moving, class P, class Op, class Acc>
+[[gnu::always_inline]] inline void gather(const Grid<D>& grid, const Rows<D>& rows,
+                                          const std::vector<std::uint32_t>& start,
+                                          const std::array<const P*, D>& xb, const std::array<P, D>& xa,
+                                          P rc2, const Op& op, Acc& acc,
+                                          Compaction how = Compaction::Portable) {
+  Rows<D> rg;
+  grid.ranges(rows, start, rg);
+  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, how);
+}
+
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 
 Params make_params(const SimulationConfig& c, const TankModel& m);
@@ -81,6 +98,9 @@ class Sim {
   }
   /// Equation of state: p_rho2 = P/rho^2, cs for liquid and boundary.
   void equation_of_state();
+  /// With boundary "adami": every boundary particle's pressure and density from the liquid around it at
+  /// ground acceleration ag (walls.cpp); call after equation_of_state(). Otherwise nothing.
+  void wall_state(double ag);
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
   /// Shepard filter of the liquid densities (docs/solver.md section 1).
@@ -91,6 +111,8 @@ class Sim {
   void check_health();
   std::size_t memory_bytes() const { return f.bytes() + bd.bytes() + grid.bytes(); }
   double pressure(double rho) const;
+  /// The equation of state of one particle: p_rho2 = P/rho^2 and its float record (rho, P/rho^2, c).
+  void eos(double rho, double& p_rho2, float* rec) const;
 
   template <class Fn>
   void for_each_fluid_neighbour_row(const Vec<D>& x, Fn&& fn) const;
@@ -103,6 +125,8 @@ class Sim {
   EvalStats evaluate_k(double ag);
   template <KernelKind K>
   void shepard_k();
+  template <KernelKind K>
+  void adami_k(double ag);
   void update(double hdt, double max_u, bool rates_at_start);
   void begin_step();
   void save_start();

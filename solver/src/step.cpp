@@ -9,23 +9,6 @@ namespace slosh::solver::detail {
 
 namespace {
 
-template <int D>
-using Rows = std::array<std::size_t, 2 * Grid<D>::kRows>;
-
-/// Runs op over the neighbour rows of one cell, from the particles indexed by `start` (fstart or bstart).
-/// (Cutting the rows per particle to the sphere of reach halves the candidates but measured 15 % slower:
-/// short ranges.)
-template <int D, bool Moving, class P, class Op, class Acc>
-[[gnu::always_inline]] inline void gather(const Grid<D>& grid, const Rows<D>& rows,
-                                          const std::vector<std::uint32_t>& start,
-                                          const std::array<const P*, D>& xb, const std::array<P, D>& xa,
-                                          P rc2, const Op& op, Acc& acc,
-                                          Compaction how = Compaction::Portable) {
-  Rows<D> rg;
-  grid.ranges(rows, start, rg);
-  for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, how);
-}
-
 // The rate loop is compiled for AVX-512 and AVX2 besides the portable baseline and the best the CPU supports
 // is chosen at load time (GCC function multi-versioning), unless the whole build targets the build machine
 // (SLOSH_NATIVE). All variants sum in the same order; they may differ in the last bits (FMA contraction).
@@ -61,6 +44,11 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   const PairConsts<T> pc(p), pc_wall(p.wall_pairs()), pc_from_wall(p.wall_pairs_from_wall());
   const T rc2 = T(p.rc2);
   const Compaction how = p.compaction;
+  std::array<T, D> hydro{};  // Fourtakas et al. (2019): rho0 b / c0^2 (RateOp::hydro)
+  if (p.fourtakas) {
+    const double k = p.rho0 / (p.c0 * p.c0);
+    hydro[0] = T(-ag * k), hydro[D - 1] = T(-p.g * k);
+  }
   EvalStats st;
   Rows<D> rows{};
   for (std::size_t c = lo; c < hi; ++c) {
@@ -71,7 +59,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     for (std::size_t a = a0; a < a1; ++a) {
       std::array<T, D> xa;
       auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.p_rho2[a], xa);
-      op.diffuse = T(p.delta_hc0);
+      op.diffuse = T(p.delta_hc0), op.hydro = hydro;
       typename RateOp<D, K, T, General>::Acc s{};
       gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);
       op.src = bs, op.p = pc_wall;
@@ -151,6 +139,7 @@ EvalStats Sim<D>::evaluate_k(double ag) {
 
 template <int D>
 EvalStats Sim<D>::evaluate(double ag) {
+  wall_state(ag);
   return p.kernel == KernelKind::CubicSpline ? evaluate_k<KernelKind::CubicSpline>(ag)
                                              : evaluate_k<KernelKind::WendlandC2>(ag);
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <doctest/doctest.h>
 
 #include "slosh/common/io.hpp"
+#include "slosh/common/parallel.hpp"
 #include "slosh/pipeline/dag.hpp"
 #include "temp_files.hpp"
 
@@ -186,6 +188,58 @@ TEST_CASE("dag: heavy tasks share limited slots and get the thread budget") {
   CHECK(max_running.load() == 1);
   CHECK(threads_seen.load() == 2);
   fs::remove_all(out);
+}
+
+TEST_CASE("dag: a task's own arena of two threads really runs on two threads") {
+  // P (100 ms) and Q (10 ms) start side by side, one on the thread that waits for the graph and one on a
+  // worker; C follows Q on Q's thread and opens an arena of 2 (a light task calling with_threads, as a
+  // whole-budget simulation of slosh verify does; or a heavy task of heavy_threads 2), then counts the
+  // distinct threads that ran its 8 blocks of 20 ms. When Q ran on the worker, the waiting thread cannot
+  // join C's arena: before the executor kept a worker free for nested arenas, C then ran on one thread
+  // (about half of the repetitions).
+  for (int rep = 0; rep < 8; ++rep) {
+    const auto out = fresh_dir("nested-" + std::to_string(rep));
+    std::mutex mu;
+    std::set<std::thread::id> seen;
+    auto blocks = [&] {
+      slosh::parallel_for(8, 1, [&](std::size_t, std::size_t) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        std::lock_guard lk(mu);
+        seen.insert(std::this_thread::get_id());
+      });
+    };
+    auto sleeper = [](const char* id, int ms) {
+      Task t;
+      t.id = id, t.kind = "dummy";
+      t.run = [ms](Context&) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+        return json::object();
+      };
+      return t;
+    };
+    TaskGraph g;
+    // Q first: the graph's roots are spawned in order and a worker steals the oldest, so Q (and after it
+    // C) usually runs on the worker; P keeps the waiting thread busy meanwhile.
+    g.add(sleeper("Q", 10));
+    g.add(sleeper("P", 100));
+    Task c;
+    c.id = "C", c.kind = "dummy", c.deps = {"Q"}, c.heavy = rep % 2 == 1;
+    c.run = [&, heavy = c.heavy](Context&) {
+      if (heavy)
+        blocks();
+      else
+        slosh::with_threads(2, blocks);
+      return json::object();
+    };
+    g.add(c);
+    LocalExecutor ex({.threads = 2, .heavy_slots = 1, .heavy_threads = 2});
+    RunOptions o;
+    o.out_dir = out;
+    REQUIRE(run_graph(g, ex, o).ok());
+    CAPTURE(rep);
+    CHECK(seen.size() == 2);
+    fs::remove_all(out);
+  }
 }
 
 TEST_CASE("dag: a failure skips its dependants, not independent tasks") {

@@ -1,6 +1,8 @@
 // Study files: the bundled study, presets, overrides, and the errors for bad input (file, line, key).
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "shared_data.hpp"
 #include "slosh/common/error.hpp"
 #include "slosh/pipeline/study.hpp"
@@ -36,7 +38,7 @@ using slosh::test::study_error;
 
 TEST_CASE("study: the bundled paper study parses with every preset") {
   const auto file = slosh::test::source_dir() / "data/studies/paper.toml";
-  for (const char* preset : {"quick", "paper", "smoke"}) {
+  for (const char* preset : {"quick", "paper", "smoke", "quick-accurate", "paper-accurate"}) {
     const Study s = parse_study(file, {.preset = preset});
     CHECK(s.tanks.size() == 2);
     CHECK(s.case_fills == std::vector<double>{2.00, 2.85});
@@ -69,6 +71,33 @@ TEST_CASE("study: defaults, a preset and --set overrides apply in that order") {
   CHECK(s.processing.scale_pga == "0.3g");
   CHECK(s.tanks[0].tank.length == 2.0);
   CHECK(s.analytic.damping == 0.005);  // untouched default
+}
+
+TEST_CASE("study: solver.formulation applies its settings where no layer gave the key") {
+  // The file sets alpha; the formulation fills in the rest of its set, and --set still wins over both.
+  const std::string text = std::string(kMinimal) + "formulation = \"accurate\"\nalpha = 0.02\n";
+  Study s = parse_study_text(text, "s.toml", {.overrides = {"solver.xsph=0.25"}});
+  const auto& c = s.solver.config;
+  CHECK(c.alpha == 0.02);
+  CHECK(c.xsph == 0.25);
+  CHECK(c.kernel == "wendland-c2");
+  CHECK(c.boundary == "adami");
+  CHECK(c.delta == 0.1);  // the quick preset's value, equal to the set's
+  CHECK(std::count(s.applied.begin(), s.applied.end(), "solver.boundary = adami (formulation accurate)") ==
+        1);
+  // The built-in presets on it: quick-accurate and paper-accurate, the paper preset keeps the paper's terms.
+  s = parse_study_text(kMinimal, "s.toml", {.preset = "quick-accurate"});
+  CHECK(s.solver.config.boundary == "adami");
+  CHECK(s.solver.config.dx == 0.2);
+  s = parse_study_text(kMinimal, "s.toml", {.preset = "paper-accurate"});
+  CHECK(s.solver.config.boundary == "adami");
+  CHECK(s.solver.config.alpha == 0.01);
+  CHECK(s.solver.config.dx == 0.05);
+  s = parse_study_text(kMinimal, "s.toml", {.preset = "paper"});
+  CHECK(s.solver.config.boundary == "dynamic");
+  CHECK(s.solver.config.kernel == "cubic-spline");
+  CHECK(study_error(std::string(kMinimal) + "formulation = \"exact\"\n").find("formulation") !=
+        std::string::npos);
 }
 
 TEST_CASE("study: a study file may define or extend presets") {

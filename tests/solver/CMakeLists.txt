@@ -4,7 +4,7 @@
 # failures (2D free decay at D/L = 0.67, 3D free decay, 3D hydrostatic) are doctest may_fail + skip: ctest
 # lists them as Skipped; run one with `solver_validation --no-skip -tc='NAME'`.
 slosh_add_test(solver_unit SOURCES test_kernel.cpp test_neighbours.cpp test_geometry.cpp test_determinism.cpp
-               test_options.cpp test_placement.cpp test_wall_forces.cpp
+               test_options.cpp test_placement.cpp test_wall_forces.cpp test_accurate.cpp
                test_bad_config.cpp
                LIBS slosh::solver slosh::pipeline_analysis LABEL unit)
 target_include_directories(solver_unit PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)

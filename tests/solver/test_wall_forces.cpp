@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "probes.hpp"
+#include "slosh/solver/config_fields.hpp"
 #include "slosh/solver/simulation.hpp"
 #include "sph.hpp"
 
@@ -66,4 +67,15 @@ TEST_CASE("wall forces: the same in 3D, cylinder with ring liquid (boundary and 
   c.fill = 0.22;
   c.dx = 0.04;
   check_reaction<3>(c);
+}
+
+TEST_CASE("wall forces: the same with the accurate formulation's Adami walls (pressure from the liquid)") {
+  SimulationConfig c;
+  c.dim = 2;
+  c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.3");
+  c.fill = 0.2;
+  c.dx = 0.02;
+  c.formulation = "accurate";
+  apply_formulation(c, [](std::string_view) { return false; });
+  check_reaction<2>(c);
 }

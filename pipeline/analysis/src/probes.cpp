@@ -53,12 +53,24 @@ std::vector<double> antisymmetric(const Probes& p) {
   return s;
 }
 
-DecayFit fit_released_tilt(const Probes& p, double T1, double hysteresis) {
-  std::vector<double> t, s;
+DecayWindow decay_window(const Probes& p, double t0) {
+  DecayWindow w;
   const auto a = antisymmetric(p);
   for (std::size_t i = 0; i < p.t.size(); ++i)
-    if (p.t[i] >= 0.5 * T1) t.push_back(p.t[i]), s.push_back(a[i]);
-  return fit_free_decay(t, s, hysteresis);
+    if (p.t[i] >= t0)
+      w.t.push_back(p.t[i]), w.shear.push_back(p.shear[i]), w.eta.push_back(a[i]), w.ke.push_back(p.ke[i]);
+  return w;
+}
+
+DecayFit fit_released_tilt(const Probes& p, double T1, double hysteresis) {
+  const auto w = decay_window(p, 0.5 * T1);
+  return fit_free_decay(w.t, w.eta, hysteresis);
+}
+
+DampingEstimates estimate_damping(const Probes& p, double t0, double period, double damping) {
+  const auto w = decay_window(p, t0);
+  return {fit_damped_sinusoid(w.t, w.shear, period, damping),
+          fit_damped_sinusoid(w.t, w.eta, period, damping), fit_energy_decay(w.t, w.ke, period)};
 }
 
 }  // namespace slosh::pipeline::analysis

@@ -421,7 +421,12 @@ void LocalExecutor::execute(const TaskGraph& graph, const std::function<void(std
   const int heavy_threads = options_.heavy_threads;
   // Light tasks run one thread each; a heavy task runs in its own arena of heavy_threads (the "remaining
   // cores"); at most heavy_slots heavy tasks at once, through a token buffer (no blocked workers).
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(nthreads));
+  // One thread more than the arena's: a task that opens an arena of several threads (a heavy task, or a
+  // light one that calls with_threads, as a whole-budget simulation of slosh verify does) gets them from the
+  // workers outside the graph's arena. The thread that waits for the graph stays in the graph's arena, so
+  // with exactly nthreads a nested arena entered on the only worker ran on that thread alone.
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<std::size_t>(nthreads) + 1);
   tbb::task_arena arena(nthreads);
   arena.execute([&] {
     flow::graph g;

@@ -1,12 +1,27 @@
 // Built-in presets. Each is a list of overrides applied on top of the study file (then a study file's own
 // [presets.NAME] table, then --set). The numbers behind `quick` were measured on the 2-core development
 // machine; the measurements are in the preset texts below and the report's "Presets" section.
+#include <algorithm>
+
 #include "slosh/pipeline/study.hpp"
 
 namespace slosh::pipeline {
 
+namespace {
+
+/// `p` on the accurate formulation (docs/solver.md section 8): its settings without the formulation terms
+/// it chose (alpha, delta), which the formulation's set gives.
+Preset on_accurate(const Preset& p, std::string name, std::string summary) {
+  Preset a{std::move(name), std::move(summary), {{"solver.formulation", "\"accurate\""}}};
+  for (const auto& kv : p.settings)
+    if (kv.first != "solver.alpha" && kv.first != "solver.delta") a.settings.push_back(kv);
+  return a;
+}
+
+}  // namespace
+
 std::vector<Preset> builtin_presets() {
-  return {
+  std::vector<Preset> v = {
       {"quick",
        "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH (dx = 0.2 m, L/dx = 15) over "
        "a 10 s strong-motion window, with delta-SPH 0.1 and alpha = 0.01 instead of the paper's alpha = 0.1 "
@@ -55,6 +70,20 @@ std::vector<Preset> builtin_presets() {
         {"periods.sph_free_decay", "false"},
         {"periods.damping_check", "false"}}},
   };
+  const auto named = [&](const char* n) {
+    return *std::find_if(v.begin(), v.end(), [&](auto& p) { return p.name == n; });
+  };
+  v.push_back(on_accurate(
+      named("quick"), "quick-accurate",
+      "the quick preset's resolution, window and outputs on the accurate formulation (docs/solver.md section "
+      "8: Adami walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 sqrt(gD)); a resonant pulse "
+      "in the 3 m box at this dx (L/dx = 15): first-mode period +1.6 %, damping 1.4 % of critical, where the "
+      "quick preset's terms give -15 % and 8 %"));
+  v.push_back(
+      on_accurate(named("paper"), "paper-accurate",
+                  "the paper's resolution (dx = 0.05 m) and whole records on the accurate formulation "
+                  "(docs/solver.md section 8) instead of the paper's terms"));
+  return v;
 }
 
 }  // namespace slosh::pipeline

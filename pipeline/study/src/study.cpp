@@ -11,6 +11,7 @@
 #include "slosh/common/error.hpp"
 #include "slosh/common/io.hpp"
 #include "slosh/common/units.hpp"
+#include "slosh/solver/config_fields.hpp"
 
 namespace slosh::pipeline {
 using detail::at;
@@ -181,6 +182,14 @@ void apply_presets(Study& s, const toml::table* file_presets, const std::filesys
   }
 }
 
+/// The settings of solver.formulation that no layer (file, preset, --set) gave explicitly.
+void apply_formulation(Study& s) {
+  auto& c = s.solver.config;
+  const auto given = [&](std::string_view f) { return s.origins.count("solver." + std::string(f)) > 0; };
+  for (const auto& a : solver::apply_formulation(c, given))
+    s.applied.push_back(fmt::format("solver.{} = {} (formulation {})", a.field, a.value, c.formulation));
+}
+
 }  // namespace
 
 Study parse_study_text(const std::string& text, const std::filesystem::path& file,
@@ -217,6 +226,7 @@ Study parse_study_text(const std::string& text, const std::filesystem::path& fil
   s.validate();
   apply_presets(s, file_presets, file, options);
   for (const auto& o : options.overrides) apply_override(s, o, "--set");
+  apply_formulation(s);
   s.validate();
   return s;
 }

@@ -12,6 +12,7 @@
 #include "slosh/analytic/modal.hpp"
 #include "slosh/common/io.hpp"
 #include "slosh/common/units.hpp"
+#include "slosh/solver/config_fields.hpp"
 #include "sph_common.hpp"
 
 namespace slosh::pipeline::verify {
@@ -40,10 +41,23 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   CaseOutput out;
   // bottom_force_N is the vertical force of the liquid on the bottom (negative: downward).
   const double pb = -r.health.bottom_force.back() / area;
+  const bool accurate = r.config.formulation == "accurate";
   out.rows.push_back(rel_row(fmt::format("mean bottom pressure at t = {} s", r.probes.t.back()), pb,
-                             rho0 * g * D, 0.02, "Pa",
-                             "rho0 g D (hydrostatics); tolerance docs/solver.md §6 test 3"));
-  // Wall profile at t = 2 s (Shepard-interpolated from the liquid, one h inside the wall): the lowest point
+                             rho0 * g * D, accurate ? 0.01 : 0.02, "Pa",
+                             accurate ? "rho0 g D (hydrostatics); tolerance docs/solver.md §8 (accurate)"
+                                      : "rho0 g D (hydrostatics); tolerance docs/solver.md §6 test 3"));
+  if (accurate) {
+    const double vmax = *std::max_element(r.health.max_speed.begin(), r.health.max_speed.end());
+    out.rows.push_back(
+        max_row(fmt::format("max liquid speed over {} s at rest / sqrt(g D)", r.probes.t.back()),
+                vmax / std::sqrt(g * D), 1e-3, "", "docs/solver.md §8 (accurate): 1e-3"));
+    double late = 0;  // over the last second: how far the settling has decayed
+    for (std::size_t i = 0; i < r.health.t.size(); ++i)
+      if (r.health.t[i] >= r.health.t.back() - 1.0) late = std::max(late, r.health.max_speed[i]);
+    out.rows.push_back(info_row("max liquid speed over the last 1 s / sqrt(g D)", late / std::sqrt(g * D),
+                                1e-3, "", "docs/solver.md §8 (accurate): 1e-3, reported"));
+  }
+  // Wall profile at the end (Shepard-interpolated from the liquid, one h inside the wall): the lowest point
   // at least 2h above the bottom and 2h below the surface, where the kernel support lies inside the liquid
   // vertically (closer to either the interpolation sees liquid on one side only and is biased by
   // construction).
@@ -56,9 +70,10 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
       if (z < 2 * h || D - z < 2 * h) continue;
       // Reported, not checked: test 3 bounds the bottom pressure; at 7 layers (dx 0.1 m) the interpolated
       // profile scatters by +-3 % about rho0 g (D - z) from point to point.
-      out.rows.push_back(
-          info_row(fmt::format("wall pressure at z = {:.3f} m (2h from bottom and surface), t = 2 s", z), p,
-                   rho0 * g * (D - z), "Pa", "rho0 g (D - z), reported (test 3 bounds the bottom pressure)"));
+      out.rows.push_back(info_row(
+          fmt::format("wall pressure at z = {:.3f} m (2h from bottom and surface), t = {} s", z,
+                      r.config.duration),
+          p, rho0 * g * (D - z), "Pa", "rho0 g (D - z), reported (test 3 bounds the bottom pressure)"));
       break;
     }
   }
@@ -67,11 +82,12 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   // The box's lattice is an equilibrium packing and is held to test 3's 0.1 dx. The cylinder's liquid rings
   // are not: their inner rings carry 4.5 % fewer particles per area than dx^-2 (integer counts), and the
   // liquid relaxes by 0.2 dx at dx 0.1 m, 0.5 dx at 0.05 m, with a decaying flow; reported.
+  const std::string over = fmt::format("{} s", r.probes.t.back());
   if (r.config.tank.is_box())
-    out.rows.push_back(max_row("max particle displacement / dx over 2 s", disp / r.config.dx, 0.1, "",
+    out.rows.push_back(max_row("max particle displacement / dx over " + over, disp / r.config.dx, 0.1, "",
                                "docs/solver.md §6 test 3 (no particle moves more than 0.1 dx)"));
   else
-    out.rows.push_back(info_row("max particle displacement / dx over 2 s (ring packing relaxes)",
+    out.rows.push_back(info_row("max particle displacement / dx over " + over + " (ring packing relaxes)",
                                 disp / r.config.dx, 0.1, "",
                                 "docs/solver.md §6 test 3's 0.1 dx, reported for the ring packing"));
   sph::mass_rows(r, out.rows, "at rest");
@@ -91,19 +107,30 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   return out;
 }
 
+/// `formulation` "accurate": that set (its kernel), 10 s (docs/solver.md §8); otherwise `kernel`, 2 s.
 Case rest_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx,
-               const std::string& kernel = "cubic-spline") {
-  auto cfg = config(tank, fill, dim, dx, 2.0);
+               const std::string& kernel = "cubic-spline", const std::string& formulation = "paper") {
+  const bool accurate = formulation == "accurate";
+  auto cfg = config(tank, fill, dim, dx, accurate ? 10.0 : 2.0);
   cfg.kernel = kernel;
+  cfg.formulation = formulation;
+  solver::apply_formulation(cfg, [](std::string_view) { return false; });
   cfg.track_displacement = true;
-  cfg.pressure_times = {2.0};
-  const std::string id = sim_id(cfg, "rest");
+  cfg.pressure_times = {cfg.duration};
+  const std::string id = sim_id(cfg, "rest") + (accurate ? "-accurate" : "");
   Case c;
   c.id = cid;
   c.group = "sph";
-  c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m", dim, tank, dx);
+  c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}", dim, tank, dx,
+                        accurate ? ", accurate formulation, 10 s" : "");
   c.sims = {{id, cfg}};
-  c.settings = {{"tank", tank}, {"fill_m", fill}, {"dim", dim}, {"dx_m", dx}, {"kernel", kernel}};
+  c.settings = {{"tank", tank},
+                {"fill_m", fill},
+                {"dim", dim},
+                {"dx_m", dx},
+                {"kernel", cfg.kernel},
+                {"formulation", formulation},
+                {"duration_s", cfg.duration}};
   c.run = [id](const CaseEnv& env) { return run_rest(env, id); };
   return c;
 }
@@ -178,37 +205,26 @@ void decay_rows(const DecaySpec& s, const std::vector<DecayFit>& fits, const std
   out.rows.push_back(q);
 }
 
-/// Three more estimates of each run's damping, independent of the zero crossings of one probe: damped-
-/// sinusoid fits (least squares) to the base shear and to the antisymmetric wall elevation at 2h, and the
-/// decay of the kinetic energy's half-period peaks, all over t >= T1/2 (reported; they should agree).
+/// Three more estimates of each run's damping, independent of the zero crossings of one probe
+/// (estimate_damping over t >= T1/2; reported, they should agree), and the spread of all four.
 void damping_rows(const analysis::Probes& pr, double T1, const DecayFit& fit, double dx,
                   std::vector<Row>& rows) {
-  std::vector<double> t, shear, eta, ke;
-  const auto a = antisymmetric(pr);
-  for (std::size_t i = 0; i < pr.t.size(); ++i)
-    if (pr.t[i] >= 0.5 * T1)
-      t.push_back(pr.t[i]), shear.push_back(pr.shear[i]), eta.push_back(a[i]), ke.push_back(pr.ke[i]);
   const double Tg = std::isfinite(fit.period) ? fit.period : T1;
   const double zg = std::isfinite(fit.damping) ? fit.damping : 0.05;
+  const auto est = estimate_damping(pr, 0.5 * T1, Tg, zg);
   const std::string src = "water 0.5 % (docs/solver.md §1 'Numerical damping'): reported, numerical damping";
   std::vector<double> all{fit.damping};
-  for (const auto& [what, y] :
-       {std::pair{"the base shear", &shear}, std::pair{"the wall elevation at 2h", &eta}}) {
-    const auto f = fit_damped_sinusoid(t, *y, Tg, zg);
-    Row r = info_row(fmt::format("damping ratio, damped-sinusoid fit to {}, dx = {} m", what, dx), f.damping,
-                     0.005, "", src);
-    r.note = fmt::format("{}: period {:.4f} +- {:.4f} s, zeta +- {:.4f}, rms residual {:.1f} % of max",
-                         f.converged ? "converged" : "NOT converged", f.period, f.period_se, f.damping_se,
-                         100 * f.rms_residual);
-    rows.push_back(r);
-    all.push_back(f.damping);
+  for (const auto& [what, f] :
+       {std::pair{"the base shear", &est.shear}, std::pair{"the wall elevation at 2h", &est.eta}}) {
+    rows.push_back(sph::sinusoid_row(
+        fmt::format("damping ratio, damped-sinusoid fit to {}, dx = {} m", what, dx), *f, src));
+    all.push_back(f->damping);
   }
-  const auto e = fit_energy_decay(t, ke, Tg);
   Row r = info_row(fmt::format("damping ratio, decay of the kinetic energy's peaks, dx = {} m", dx),
-                   e.damping, 0.005, "", src);
-  r.note = fmt::format("{} half-period peaks", e.peaks);
+                   est.energy.damping, 0.005, "", src);
+  r.note = fmt::format("{} half-period peaks", est.energy.peaks);
   rows.push_back(r);
-  all.push_back(e.damping);
+  all.push_back(est.energy.damping);
   const auto [lo, hi] = std::minmax_element(all.begin(), all.end());
   const bool finite = std::all_of(all.begin(), all.end(), [](double z) { return std::isfinite(z); });
   rows.push_back(info_row(fmt::format("spread of the four damping estimates (max - min), dx = {} m", dx),
@@ -358,6 +374,7 @@ Case harmonic_case(const std::string& cid, const std::string& tank, double fill,
 
 std::vector<Case> sph_exec_cases(Level level);    // cases_sph_exec.cpp
 std::vector<Case> sph_kernel_cases(Level level);  // cases_kernel.cpp
+std::vector<Case> sph_pulse_cases(Level level);   // cases_pulse.cpp
 Case probe_lines_case();                          // cases_probes.cpp
 
 std::vector<Case> sph_cases(Level level) {
@@ -383,6 +400,13 @@ std::vector<Case> sph_cases(Level level) {
   const std::string box3r = "box:L=1,B=0.6,H=1.1", cylr = "cylinder:R=0.6,H=1.1";
   cs.push_back(rest_case("sph.box3d.hydrostatic", box3r, 0.7, 3, 0.1, "wendland-c2"));
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
+  // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
+  // sqrt(gD)): full level, where they fail (measured 0.04-0.055 sqrt(gD) at dx 0.1 m: the settling of the
+  // initial lattice, which the low-dissipation terms barely damp; bottom pressure +0.9 to +1.2 %).
+  if (!quick) {
+    cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
+    cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));
+  }
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-cubic", box3r, 0.7, 3, 0.1, "cubic-spline"));
     cs.push_back(rest_case("sph.cyl3d.hydrostatic-fine", cylr, 0.7, 3, 0.05, "wendland-c2"));
@@ -462,6 +486,7 @@ std::vector<Case> sph_cases(Level level) {
     cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
     cs.push_back(harmonic_case("sph.cyl3d.harmonic", cyl, 0.6, 3, 0.1));
   }
+  for (auto& c : sph_pulse_cases(level)) cs.push_back(std::move(c));
   for (auto& c : sph_kernel_cases(level)) cs.push_back(std::move(c));
   for (auto& c : sph_exec_cases(level)) cs.push_back(std::move(c));
   return cs;

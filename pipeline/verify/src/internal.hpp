@@ -14,6 +14,7 @@ namespace slosh::pipeline::verify {
 
 using analysis::antisymmetric;
 using analysis::DecayFit;
+using analysis::estimate_damping;
 using analysis::finite_or_null;
 using analysis::fit_damped_sinusoid;
 using analysis::fit_energy_decay;

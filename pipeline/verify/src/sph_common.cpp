@@ -69,4 +69,12 @@ solver::Excitation ramped_harmonic(double a0, double f, double duration) {
       ag, fmt::format("harmonic:a0={:.4g}g,f={:.4f} ramped over {:.2f} s", a0 / kGravity, f, ramp));
 }
 
+Row sinusoid_row(std::string quantity, const analysis::SinusoidFit& f, std::string source) {
+  Row r = info_row(std::move(quantity), f.damping, 0.005, "", std::move(source));
+  r.note = fmt::format("{}: period {:.4f} +- {:.4f} s, zeta +- {:.4f}, rms residual {:.1f} % of max",
+                       f.converged ? "converged" : "NOT converged", f.period, f.period_se, f.damping_se,
+                       100 * f.rms_residual);
+  return r;
+}
+
 }  // namespace slosh::pipeline::verify::sph

@@ -27,6 +27,10 @@ solver::Excitation ramped_harmonic(double a0, double f, double duration);
 void probe_reading_rows(const SimRun& r, double t0, double f, bool checked, std::vector<Row>& rows,
                         plot::Figure* fig);
 
+/// An info row of a damped-sinusoid fit's damping ratio against water's 0.5 %, its note the fit's period,
+/// standard errors and residual.
+Row sinusoid_row(std::string quantity, const analysis::SinusoidFit& f, std::string source);
+
 /// "box2d", "box3d", "cyl3d".
 std::string geometry_name(const solver::SimulationConfig& c);
 

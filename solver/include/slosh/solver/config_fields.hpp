@@ -82,4 +82,31 @@ const ConfigField* find_config_field(std::string_view name);
 /// Throws InputError "NAME: message" when `c`'s field `f` fails its own check (not `also`).
 void check_field(const ConfigField& f, const SimulationConfig& c);
 
+/// One setting of a named formulation: a field of the table and its value as text (as an option takes it).
+struct FormulationSetting {
+  std::string_view field;
+  std::string value;
+};
+/// The settings of formulation `name` for a run of dimension `dim`, in table order: "paper" none (the
+/// defaults are the paper's); "accurate" those of docs/solver.md section 8. Throws InputError for another
+/// name.
+std::vector<FormulationSetting> formulation_settings(std::string_view name, int dim);
+/// Gives `c` the settings of c.formulation, except for the fields where given(field) is true (an option or a
+/// study key set them explicitly); returns the settings it applied.
+template <class Given>
+std::vector<FormulationSetting> apply_formulation(SimulationConfig& c, Given&& given);
+/// Sets field `f` of `c` from text (a number, or a name); throws InputError "NAME: ..." if it does not parse.
+void set_field_text(const ConfigField& f, SimulationConfig& c, const std::string& text);
+
+template <class Given>
+std::vector<FormulationSetting> apply_formulation(SimulationConfig& c, Given&& given) {
+  std::vector<FormulationSetting> applied;
+  for (auto& s : formulation_settings(c.formulation, c.dim)) {
+    if (given(s.field)) continue;
+    set_field_text(*find_config_field(s.field), c, s.value);
+    applied.push_back(std::move(s));
+  }
+  return applied;
+}
+
 }  // namespace slosh::solver

@@ -34,6 +34,7 @@ struct Excitation {
   Kind kind = Kind::None;
   double a0 = 0.0;         ///< harmonic amplitude, m/s^2 (a_g = a0 sin(2 pi f t), from rest)
   double frequency = 0.0;  ///< harmonic frequency, Hz
+  double cycles = 0.0;     ///< harmonic: a pulse of this many cycles from t = 0, then none; 0 = continuous
   TimeSeries record;  ///< Record: acceleration in m/s^2, already scaled; a_g(t) = record.at(record.t0 + t)
   std::string label = "none";  ///< for run.json (file name, "harmonic:a0=..,f=..")
 
@@ -41,8 +42,9 @@ struct Excitation {
   static Excitation harmonic(double a0_m_s2, double frequency_hz);
   /// `accel` in m/s^2 (TimeSeries.units is not converted: scale it before).
   static Excitation from_record(TimeSeries accel, std::string label);
-  /// "none" or "harmonic:a0=0.02g,f=0.4" (a0 takes unit suffixes: g, m/s2, gal). Anything else
-  /// throws InputError (records are read by the caller: solver/ knows no record formats).
+  /// "none", "harmonic:a0=0.02g,f=0.4" or the pulse "harmonic:a0=0.02g,f=0.5,cycles=2" (a0 takes unit
+  /// suffixes: g, m/s2, gal). Anything else throws InputError (records are read by the caller: solver/ knows
+  /// no record formats).
   static Excitation parse(std::string_view text);
 
   /// a_g at motion time t (s), m/s^2 (0 outside a record).
@@ -92,7 +94,11 @@ struct SimulationConfig {
   /// paper's dynamic boundary, where the wall pairs carry the liquid's viscosity.
   double viscosity_wall_factor = 1.0;
   std::string viscosity_sound_speed = "local";  ///< "local" c = c0 (rho/rho0)^3 (SPHysics) | "constant" c0
-  double delta = 0.0;      ///< density diffusion coefficient (delta-SPH, Molteni & Colagrossi 2009); 0 = off
+  double delta = 0.0;  ///< density diffusion coefficient (delta-SPH, Molteni & Colagrossi 2009); 0 = off
+  /// The diffused density difference: "molteni-colagrossi" (rho_a - rho_b, Molteni & Colagrossi 2009) |
+  /// "fourtakas" (minus its hydrostatic part along the tank frame's body force, Fourtakas et al. 2019), which
+  /// stops the diffusion from wearing down the hydrostatic density gradient of a liquid at rest.
+  std::string density_diffusion = "molteni-colagrossi";
   int shepard_every = 30;  ///< Shepard density filter every N steps; 0 = off
   double xsph = 0.5;       ///< XSPH epsilon (Monaghan 1989); 0 = off
   std::string tensile =
@@ -102,7 +108,16 @@ struct SimulationConfig {
       "single";              ///< pair arithmetic: "single" (float, r_ab from double positions) | "double"
   double cfl = 0.2;          ///< Courant number of the variable time step
   double first_dt = 5.0e-5;  ///< first time step, s
-  int boundary_layers = 2;   ///< dynamic boundary layers (Crespo et al. 2007); 1 .. ceil(2h/dx)
+  /// Wall model (docs/solver.md section 8): "dynamic" (Crespo et al. 2007, the paper's: boundary densities
+  /// from the continuity equation, no-slip) | "adami" (Adami, Hu & Adams 2012: each boundary particle's
+  /// pressure extrapolated from the liquid around it with the tank frame's body force g - a_g(t) x, so the
+  /// wall pressure follows the liquid; free slip with viscosity_wall_factor 0).
+  std::string boundary = "dynamic";
+  int boundary_layers = 2;  ///< boundary particle layers; 1 .. ceil(2h/dx)
+  /// A named set of formulation settings (apply_formulation, config_fields.hpp): "paper" (the defaults) |
+  /// "accurate" (docs/solver.md section 8). Each setting of the set that an option or study key gives
+  /// explicitly overrides it; the set itself changes nothing a run computes.
+  std::string formulation = "paper";
   /// Cylinder liquid placement (docs/solver.md 2): "rings" (concentric rings at (k + 1/2) dx, conforming to
   /// the ring walls) | "cartesian" (the paper's lattice, r <= R - dx/2). The Cartesian disc leaves gaps of 1
   /// to 2 dx against the smooth wall that drive a spurious circulation at rest (measured: 5 dx displacement,

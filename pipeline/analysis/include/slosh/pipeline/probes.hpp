@@ -34,4 +34,21 @@ std::vector<double> antisymmetric(const Probes& p);
 /// half period is the release of a staircase tilt, not a clean mode.
 DecayFit fit_released_tilt(const Probes& p, double T1, double hysteresis = 0.1);
 
+/// The probes of a free decay from time t0 on: time, base shear, antisymmetric wall elevation, kinetic
+/// energy.
+struct DecayWindow {
+  std::vector<double> t, shear, eta, ke;
+};
+DecayWindow decay_window(const Probes& p, double t0);
+
+/// Three estimates of the damping of one free decay that do not depend on the zero crossings of one probe:
+/// damped-sinusoid fits (fit_damped_sinusoid) to the base shear and to the antisymmetric wall elevation, and
+/// the decay of the kinetic energy's half-period peaks (fit_energy_decay), all over t >= t0; started from
+/// `period` and `damping`.
+struct DampingEstimates {
+  SinusoidFit shear, eta;
+  EnergyDecay energy;
+};
+DampingEstimates estimate_damping(const Probes& p, double t0, double period, double damping);
+
 }  // namespace slosh::pipeline::analysis

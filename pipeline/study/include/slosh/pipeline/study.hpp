@@ -154,7 +154,8 @@ struct Preset {
   std::string summary;
   std::vector<std::pair<std::string, std::string>> settings;  ///< key, TOML value
 };
-/// quick, paper, smoke (see presets.cpp for the measured numbers behind them).
+/// quick, paper, smoke, quick-accurate, paper-accurate (see presets.cpp for the measured numbers behind
+/// them).
 std::vector<Preset> builtin_presets();
 
 /// The preset applied when none is given.

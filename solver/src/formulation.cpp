@@ -1,0 +1,68 @@
+// The named formulations (config_fields.hpp, docs/solver.md section 8). Each is a list of field settings
+// applied where no option or study key gives the field explicitly.
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "slosh/common/error.hpp"
+#include "slosh/solver/config_fields.hpp"
+
+namespace slosh::solver {
+
+namespace {
+
+/// The accurate formulation's h: the paper's coefh 0.92 in 3D (h = 1.59 dx, about 135 neighbours), and the
+/// same h / dx in 2D (coefh 1.13 there; the paper's 0.92 is h = 1.30 dx in 2D). Measured on a 2D resonant
+/// pulse in the study's box (docs/solver.md section 8): Wendland C2 at h = 1.30 dx leaves the first-mode
+/// period 3.6-4.0 % short at every L/dx from 15 to 60; at 1.59 dx it is within 0.3 % at L/dx 30 and 60.
+constexpr double kCoefh3 = 0.92;
+
+}  // namespace
+
+std::vector<FormulationSetting> formulation_settings(std::string_view name, int dim) {
+  if (name == "paper") return {};
+  if (name != "accurate")
+    throw InputError(fmt::format("formulation: unknown formulation '{}' (paper, accurate)", name));
+  const double h_dx = kCoefh3 * std::sqrt(3.0);  // h = coefh sqrt(dim) dx
+  const double coefh = dim == 3 ? kCoefh3 : h_dx / std::sqrt(static_cast<double>(dim));
+  return {
+      {"kernel", "wendland-c2"},
+      {"coefh", fmt::format("{:.17g}", coefh)},
+      // c0 = 15 sqrt(gD): hydrostatic density variation gD/c0^2 = 0.44 %; a sloshing speed of 0.1 c0 (6.6
+      // m/s at D = 2 m) adds 1 % (Monaghan 1994).
+      {"coefsound", "15"},
+      {"alpha", "0.01"},
+      {"viscosity_wall_factor", "0"},  // free slip
+      {"delta", "0.1"},
+      {"density_diffusion", "fourtakas"},
+      {"shepard_every", "0"},
+      {"xsph", "0"},
+      {"boundary", "adami"},
+      {"boundary_layers", fmt::format("{}", static_cast<int>(std::ceil(2.0 * h_dx - 1e-9)))},  // full support
+  };
+}
+
+void set_field_text(const ConfigField& f, SimulationConfig& c, const std::string& text) {
+  const auto bad = [&] { return InputError(fmt::format("{}: '{}' is not a valid value", f.name, text)); };
+  std::visit(
+      [&](auto mem) {
+        using T = std::remove_reference_t<decltype(c.*mem)>;
+        char* end = nullptr;
+        if constexpr (std::is_same_v<T, double>) {
+          c.*mem = std::strtod(text.c_str(), &end);
+          if (text.empty() || *end != '\0') throw bad();
+        } else if constexpr (std::is_same_v<T, int>) {
+          const long v = std::strtol(text.c_str(), &end, 10);
+          if (text.empty() || *end != '\0' || v < -(1L << 30) || v > (1L << 30)) throw bad();
+          c.*mem = static_cast<int>(v);
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          c.*mem = text;
+        } else {
+          throw InputError(fmt::format("{}: cannot be set from text here", f.name));
+        }
+      },
+      f.member);
+}
+
+}  // namespace slosh::solver

@@ -1,0 +1,163 @@
+// The pieces of the accurate formulation (docs/solver.md section 8), each against a reference that does not
+// come from the code under test: the named formulation's settings and their precedence, the Adami wall
+// pressure against a brute-force evaluation of its formula and against hydrostatics, the Fourtakas term on
+// a hydrostatic density field, and the resonant pulse's excitation.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "slosh/solver/config_fields.hpp"
+#include "slosh/solver/simulation.hpp"
+#include "sph.hpp"
+
+using namespace slosh::solver;
+
+TEST_CASE("accurate: the named formulation sets its fields, except those given explicitly") {
+  SimulationConfig c;
+  c.formulation = "accurate";
+  c.alpha = 0.02;
+  const auto applied = apply_formulation(c, [](std::string_view f) { return f == "alpha"; });
+  CHECK(c.alpha == 0.02);  // given: kept
+  CHECK(c.kernel == "wendland-c2");
+  CHECK(c.boundary == "adami");
+  CHECK(c.density_diffusion == "fourtakas");
+  CHECK(c.viscosity_wall_factor == 0.0);
+  CHECK(c.xsph == 0.0);
+  CHECK(c.shepard_every == 0);
+  CHECK(c.coefsound == 15.0);
+  CHECK(c.coefh == 0.92);         // the paper's h = 1.59 dx in 3D
+  CHECK(c.boundary_layers == 4);  // ceil(2h/dx)
+  CHECK(std::none_of(applied.begin(), applied.end(), [](const auto& s) { return s.field == "alpha"; }));
+  c.validate();
+  SimulationConfig d;
+  d.dim = 2, d.formulation = "accurate";
+  apply_formulation(d, [](std::string_view) { return false; });
+  CHECK(d.smoothing_length() == doctest::Approx(0.92 * std::sqrt(3.0) * d.dx).epsilon(1e-12));  // 2D too
+  // The set changes nothing computed by itself: result_json (every hash) does not hold it; run.json does.
+  CHECK(c.to_json().at("formulation") == "accurate");
+  CHECK_FALSE(c.result_json().contains("formulation"));
+  SimulationConfig p;
+  CHECK(apply_formulation(p, [](std::string_view) { return false; }).empty());  // "paper": the defaults
+  CHECK(p.result_json() == SimulationConfig{}.result_json());
+  p.formulation = "precise";
+  CHECK_THROWS_WITH_AS(p.validate(), doctest::Contains("formulation"), slosh::InputError);
+}
+
+namespace {
+
+/// Adami, Hu & Adams (2012) eq. 27 at boundary particle k from every liquid particle (no cells), in the
+/// tank frame's body force (-ag, -g): the pressure before the clamp at 0.
+template <int D>
+double adami_brute(const detail::Sim<D>& s, std::size_t k, double ag) {
+  double w = 0, pw = 0;
+  for (std::size_t b = 0; b < s.f.n; ++b) {
+    double r2 = 0, bdr = 0;
+    for (int d = 0; d < D; ++d) {
+      const double dr = s.bd.x[d][k] - s.f.x[d][b];
+      r2 += dr * dr;
+      bdr += (d == 0 ? -ag : d == D - 1 ? -s.p.g : 0.0) * dr;
+    }
+    if (r2 >= s.p.rc2) continue;
+    const double W = s.ker.w(std::sqrt(r2)), rho = s.f.rho[b];
+    w += W;
+    pw += W * (s.f.p_rho2[b] * rho * rho + rho * bdr);
+  }
+  return w > 0 ? pw / w : 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all liquid particles") {
+  SimulationConfig c;
+  c.dim = 2;
+  c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.5");
+  c.fill = 0.3;
+  c.dx = 0.02;
+  c.formulation = "accurate";
+  apply_formulation(c, [](std::string_view) { return false; });
+  c.initial_tilt = 0.04;  // not at rest: the sums are not symmetric
+  detail::Sim<2> s(c);
+  s.equation_of_state();
+  const double ag = 1.5;
+  s.wall_state(ag);
+  std::size_t wet = 0, bottom = 0;
+  double worst = 0, worst_rest = 0;
+  for (std::size_t k = 0; k < s.bd.n; ++k) {
+    const double P = s.pressure(s.bd.rho[k]), ref = std::max(adami_brute(s, k, ag), 0.0);
+    worst = std::max(worst, std::abs(P - ref) / (s.p.rho0 * s.p.g * c.fill));
+    wet += ref > 0 ? 1 : 0;
+  }
+  // At rest (no tilt, ag = 0) the bottom's first layer, dx/2 below the liquid, carries the hydrostatic
+  // pressure rho0 g (D + dx/2) to the liquid's own density error (about g D / c0^2 = 0.4 % at c0 = 15
+  // sqrt(gD)) and the kernel sums' (the lattice's Shepard sums of W are exact to 1e-3): 1 %.
+  c.initial_tilt = 0;
+  detail::Sim<2> r(c);
+  r.equation_of_state();
+  r.wall_state(0.0);
+  for (std::size_t k = 0; k < r.bd.n; ++k) {
+    const double z = r.bd.x[1][k], x = r.bd.x[0][k];
+    if (z > 0 || z < -r.p.dx || std::abs(x) > r.model.half_x - 2 * r.p.h) continue;
+    ++bottom;
+    const double expected = r.p.rho0 * r.p.g * (c.fill - z);
+    worst_rest = std::max(worst_rest, std::abs(r.pressure(r.bd.rho[k]) / expected - 1));
+  }
+  CAPTURE(wet);
+  CAPTURE(bottom);
+  CHECK(wet > 50);
+  CHECK(bottom > 10);
+  CHECK(worst < 1e-9);  // the cell gather equals the brute-force sum to round-off
+  CHECK(worst_rest < 0.01);
+}
+
+TEST_CASE("accurate: the Fourtakas density diffusion vanishes on a hydrostatic density field") {
+  // Two liquid particles at rest, b above a, with the densities of hydrostatic pressure (Tait inverted):
+  // Molteni & Colagrossi diffuse their difference; Fourtakas et al. subtract the hydrostatic part first.
+  SimulationConfig c;
+  c.dim = 2;
+  c.kernel = "wendland-c2";
+  c.delta = 0.1;
+  c.fill = 2.0;
+  c.coefsound = 15;
+  const detail::Sim<2> s(c, false);
+  const double dz = 0.6 * s.p.h;
+  auto rho_at = [&](double depth) {
+    return s.p.rho0 * std::pow(1.0 + s.p.rho0 * s.p.g * depth / s.p.B, 1.0 / s.p.gamma);
+  };
+  const double ra = rho_at(1.0), rb = rho_at(1.0 - dz);
+  auto diffusion = [&](bool fourtakas) {
+    detail::RateOp<2, KernelKind::WendlandC2, double, true> op{detail::PairConsts<double>(s.p), s.ker, {}};
+    op.rhoa = ra, op.diffuse = 1.0;
+    if (fourtakas) op.hydro = {0.0, -s.p.g * s.p.rho0 / (s.p.c0 * s.p.c0)};
+    typename decltype(op)::Acc acc{};
+    const double vb[2] = {0, 0};
+    op.math<true>(acc, 0, true, detail::Rab<2>{0.0, 0.0, -dz}, dz * dz, vb, rb, 0.0, 0.0);
+    return acc.cont[0];
+  };
+  const double molteni = diffusion(false), fourtakas = diffusion(true);
+  CAPTURE(molteni);
+  CAPTURE(fourtakas);
+  CHECK(std::abs(molteni) > 0);
+  // What is left is the change of the sound speed with depth, which the pairwise form (theirs and its first
+  // order here) does not see: d rho / dP = (1 + P/B)^(1/gamma - 1) / c0^2, 1.3 % below 1/c0^2 at 1 m here.
+  const double P = s.p.rho0 * s.p.g * (1.0 - 0.5 * dz);
+  const double left = 1.0 - std::pow(1.0 + P / s.p.B, 1.0 / s.p.gamma - 1.0);
+  CAPTURE(left);
+  CHECK(std::abs(fourtakas / molteni) < 1.1 * left);
+  CHECK(std::abs(fourtakas / molteni) > 0.9 * left);
+}
+
+TEST_CASE("accurate: a resonant pulse is a0 sin(2 pi f t) for its cycles, then nothing") {
+  const auto e = Excitation::parse("harmonic:a0=0.1g,f=0.5,cycles=2");
+  CHECK(e.cycles == 2.0);
+  CHECK(e.at(0.5) == doctest::Approx(0.1 * slosh::kGravity));  // sin(pi/2)
+  CHECK(e.at(3.5) == doctest::Approx(-0.1 * slosh::kGravity));
+  CHECK(e.at(4.0) == 0.0);
+  CHECK(e.at(7.3) == 0.0);
+  CHECK(e.peak(4.5, 9.0) == 0.0);
+  CHECK(e.peak(0.0, 9.0) == doctest::Approx(0.1 * slosh::kGravity));
+  CHECK(Excitation::parse("harmonic:a0=0.1g,f=0.5").at(8.5) == doctest::Approx(0.1 * slosh::kGravity));
+  for (const char* bad : {"harmonic:a0=0.1g,f=0.5,cycles=0", "harmonic:a0=0.1g,f=0.5,cycles=two",
+                          "harmonic:a0=0.1g,f=0.5,cycles=-1", "harmonic:a0=0.1g,f=0.5,cycle=2"})
+    CHECK_THROWS_AS(Excitation::parse(bad), slosh::InputError);
+}
