@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <mutex>
 #include <optional>
@@ -194,18 +195,23 @@ TEST_CASE("dag: a task's own arena of two threads really runs on two threads") {
   // P (100 ms) and Q (10 ms) start side by side, one on the thread that waits for the graph and one on a
   // worker; C follows Q on Q's thread and opens an arena of 2 (a light task calling with_threads, as a
   // whole-budget simulation of slosh verify does; or a heavy task of heavy_threads 2), then counts the
-  // distinct threads that ran its 8 blocks of 20 ms. When Q ran on the worker, the waiting thread cannot
+  // distinct threads that ran its blocks. When Q ran on the worker, the waiting thread cannot
   // join C's arena: before the executor kept a worker free for nested arenas, C then ran on one thread
   // (about half of the repetitions).
   for (int rep = 0; rep < 8; ++rep) {
     const auto out = fresh_dir("nested-" + std::to_string(rep));
     std::mutex mu;
+    std::condition_variable cv;
     std::set<std::thread::id> seen;
+    // Two blocks that wait (up to 3 s) until two threads have arrived: a second thread that exists joins
+    // however slowly the machine schedules it (CI runs other tests beside this one); with one thread the
+    // first block times out and the second finds the same thread.
     auto blocks = [&] {
-      slosh::parallel_for(8, 1, [&](std::size_t, std::size_t) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        std::lock_guard lk(mu);
+      slosh::parallel_for(2, 1, [&](std::size_t, std::size_t) {
+        std::unique_lock lk(mu);
         seen.insert(std::this_thread::get_id());
+        cv.notify_all();
+        cv.wait_for(lk, std::chrono::seconds(3), [&] { return seen.size() >= 2; });
       });
     };
     auto sleeper = [](const char* id, int ms) {
