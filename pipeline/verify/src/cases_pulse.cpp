@@ -199,7 +199,7 @@ std::vector<Case> sph_pulse_cases(Level level) {
   for (const auto& [id, tank] : {std::pair{"sph.box3d.pulse", box}, std::pair{"sph.cyl3d.pulse", cyl}}) {
     PulseSpec s{id, tank, 3, 2.0, {{0.2, 0.04, 0.03}}, {}, tol3};
     if (!quick) s.res.push_back({0.1, 0.015, 0.015}), s.paper_dx = {0.2};
-    s.whole_budget = true;
+    s.whole_budget = !quick;  // quick: one core each, beside the other simulations (see sph.box3d.decay-h)
     cs.push_back(pulse_case(s));
   }
   return cs;

@@ -431,8 +431,10 @@ std::vector<Case> sph_cases(Level level) {
   // stated deviation from the paper's coefh that isolates the 3D solver from the coarser 3D h: quick at
   // L/dx = 40 (docs/solver.md §6 test 4: 3 % in 3D coarse), full adds L/dx = 60 (2 %). At L/dx = 30 it is
   // overdamped (zeta ~ 0.4, -12 %). Damped at zeta ~ 0.2, the L/dx = 40 run's fourth half cycle from T1/2
-  // peaks at 8 % of the first: the fit's hysteresis is 5 % (10 % finds two crossings, no period). Its runs
-  // take both cores after the rest (one core: 10 min, the quick level's whole wall time).
+  // peaks at 8 % of the first: the fit's hysteresis is 5 % (10 % finds two crossings, no period). Quick runs
+  // it on one core beside the other simulations (730 s in CI): as a whole-budget run after them it got only
+  // one thread there too (the waiting thread could not join its arena; BENCHMARKS.md), and the other core
+  // idled. Full gives its two runs both cores after the rest.
   DecaySpec dh{"sph.box3d.decay-h",
                "box:L=0.6,B=0.36,H=0.3",
                0.2,
@@ -442,7 +444,7 @@ std::vector<Case> sph_cases(Level level) {
                3,
                {0.015},
                "3 % (docs/solver.md §6 test 4, 3D coarse), at the 2D case's h/dx"};
-  dh.coefh = 0.75, dh.hysteresis = 0.05, dh.whole_budget = true;
+  dh.coefh = 0.75, dh.hysteresis = 0.05, dh.whole_budget = !quick;
   if (!quick)
     dh.dxs = {0.015, 0.01}, dh.finest_rtol = 0.02,
     dh.tol_source = "2 % (docs/solver.md §6 test 4, L/dx >= 60), at the 2D case's h/dx";
