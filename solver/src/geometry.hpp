@@ -53,12 +53,16 @@ struct TankModel {
   /// Volume a liquid particle stands for, cell_area dz, m^3 (m^2 in 2D): N of them hold the inner volume
   /// below the still surface.
   double particle_volume() const { return cell_area * dz; }
-  /// The elevation at the wall from the two lines, m: at a vertical wall the liquid cannot cross it, so
-  /// d(eta)/dx = 0 there (linear theory: the wall's no-flux condition holds at every depth) and eta is even
-  /// in the distance s from the wall, eta = eta_w + c s^2 + O(s^4); fitted through the two lines.
-  double wall_extrapolation(double eta_inner, double eta_outer) const {
+  /// The elevation at the wall `side` (+1: x > 0, -1: x < 0) from its two lines, m. In the tank frame
+  /// (linear theory, docs/solver.md §3) eta = -(a_g / g) x + eta_c: the tilt of the body force
+  /// (-a_g, -g) plus sloshing modes, whose slope vanishes at a vertical wall (no flux: the modes are even in
+  /// the distance s from the wall, eta_c = eta_w + c s^2 + O(s^4)). The tilt is removed with the ground
+  /// acceleration of the sample (`tilt` = a_g / g), the remainder fitted through the two lines, the tilt
+  /// at the wall added back. Exact for the tilt and for a quadratic; tilt 0 gives (9 eta1 - 4 eta2) / 5.
+  double wall_extrapolation(double eta_inner, double eta_outer, double tilt, int side) const {
     const double s1 = half_x - probe_x, s2 = half_x - probe_x_outer;
-    return (eta_inner * s2 * s2 - eta_outer * s1 * s1) / (s2 * s2 - s1 * s1);
+    const double r1 = eta_inner + tilt * side * probe_x, r2 = eta_outer + tilt * side * probe_x_outer;
+    return (r1 * s2 * s2 - r2 * s1 * s1) / (s2 * s2 - s1 * s1) - tilt * side * half_x;
   }
 };
 

@@ -39,7 +39,8 @@ std::string probes_header(const SimulationConfig& c, const TankModel& m) {
     << per_width(c, "N m") << "\n";
   o << "# mass_kg: liquid mass inside the tank, " << per_width(c, "kg") << "; dt_s: time step s\n";
   o << "# eta_*_outer_m: elevation on the outer lines; eta_wall_*_m: extrapolated to the wall through both "
-       "lines as eta_w + c s^2 (s: distance from the wall; d eta/dx = 0 at a wall), m\n";
+       "lines: the tank-frame tilt -(ag/g) x removed, eta_w + c s^2 fitted (s: distance from the wall; the "
+       "sloshing modes have d eta/dx = 0 at a wall), the tilt at the wall added back, m\n";
   o << "# roof_force_peak_N, base_shear_peak_N: max upward roof force and max |base shear| over every time "
        "step of the interval ending at t (and the sample at t); roof_impulse_Ns, base_shear_impulse_Ns: "
        "sum of F dt over those steps, "

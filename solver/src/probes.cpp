@@ -133,8 +133,9 @@ ProbeRow measure(Sim<D>& s, double ag, HealthRow& health) {
   row.eta_neg = free_surface<D>(s, -m.probe_x) - m.depth;
   row.eta_pos_outer = free_surface<D>(s, m.probe_x_outer) - m.depth;
   row.eta_neg_outer = free_surface<D>(s, -m.probe_x_outer) - m.depth;
-  row.eta_wall_pos = m.wall_extrapolation(row.eta_pos, row.eta_pos_outer);
-  row.eta_wall_neg = m.wall_extrapolation(row.eta_neg, row.eta_neg_outer);
+  const double tilt = ag / s.p.g;  // a_g / g of this sample (tank-frame tilt, geometry.hpp)
+  row.eta_wall_pos = m.wall_extrapolation(row.eta_pos, row.eta_pos_outer, tilt, +1);
+  row.eta_wall_neg = m.wall_extrapolation(row.eta_neg, row.eta_neg_outer, tilt, -1);
   const ForceBlock fb = s.p.kernel == KernelKind::CubicSpline ? boundary_forces<D, KernelKind::CubicSpline>(s)
                                                               : boundary_forces<D, KernelKind::WendlandC2>(s);
   row.roof = fb.fz_roof;

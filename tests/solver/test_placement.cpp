@@ -123,13 +123,26 @@ TEST_CASE("probes: elevation lines at 2h and 3h by default, and the extrapolatio
   // eta = eta_w + c s^2 is reproduced exactly (s: distance from the wall).
   const double eta_w = 0.3, curv = -0.7;
   auto eta = [&](double x) { return eta_w + curv * (1.5 - x) * (1.5 - x); };
-  CHECK(s.model.wall_extrapolation(eta(s.model.probe_x), eta(s.model.probe_x_outer)) ==
+  CHECK(s.model.wall_extrapolation(eta(s.model.probe_x), eta(s.model.probe_x_outer), 0.0, 1) ==
         doctest::Approx(eta_w).epsilon(1e-12));
   // The first mode, eta = A sin(pi x / L): at L/h = 9.4 (dx 0.2) the quadratic reads the wall within 2 %
   // (a straight line through the same two points overshoots by 28 %).
   auto mode = [](double x) { return std::sin(slosh::kPi * x / 3.0); };
-  const double w = s.model.wall_extrapolation(mode(s.model.probe_x), mode(s.model.probe_x_outer));
+  const double w = s.model.wall_extrapolation(mode(s.model.probe_x), mode(s.model.probe_x_outer), 0.0, 1);
   CHECK(std::abs(w - 1.0) < 0.02);
+  // Under a ground acceleration the still surface of the tank frame is the plane eta = -(a_g / g) x
+  // (normal to the body force (-a_g, -g)), whose slope does not vanish at the wall: removed before the fit,
+  // it is read exactly at both walls, with a mode on top of it.
+  const double tilt = 0.3;
+  for (int side : {1, -1}) {
+    auto tilted = [&](double ax) { return -tilt * side * ax + mode(side * ax); };
+    CAPTURE(side);
+    CHECK(s.model.wall_extrapolation(-tilt * side * s.model.probe_x, -tilt * side * s.model.probe_x_outer,
+                                     tilt, side) == doctest::Approx(-tilt * side * 1.5).epsilon(1e-12));
+    const double wt =
+        s.model.wall_extrapolation(tilted(s.model.probe_x), tilted(s.model.probe_x_outer), tilt, side);
+    CHECK(std::abs(wt - (-tilt * side * 1.5 + side)) < 0.02);
+  }
   c.probe_inset = 1.4;  // the outer line would lie at the centre
   CHECK_THROWS_WITH_AS(c.validate(), doctest::Contains("probe_inset"), slosh::InputError);
 }

@@ -8,6 +8,7 @@
 
 #include "slosh/analytic/modal.hpp"
 #include "slosh/common/units.hpp"
+#include "slosh/solver/config_fields.hpp"
 #include "sph_common.hpp"
 
 namespace slosh::pipeline::verify {
@@ -37,25 +38,38 @@ std::vector<double> odd(const std::vector<double>& pos, const std::vector<double
   return o;
 }
 
-CaseOutput run_probe_lines(const CaseEnv& env, const std::string& id, double t0, double f) {
+CaseOutput run_probe_lines(const CaseEnv& env, const std::string& id, const std::string& paper_id, double t0,
+                           double f) {
   const SimRun& r = env.sim(id);
   const auto& c = r.config;
   CaseOutput out;
   auto& fig = out.figure.emplace();
-  fig.title = fmt::format("Wall elevation readings against the modal solution at their own x, {}, dx = {} m",
-                          c.tank.spec(), c.dx);
+  fig.title = fmt::format(
+      "Wall elevation readings against the modal solution at their own x, {}, dx = {} m, "
+      "{} formulation",
+      c.tank.spec(), c.dx, c.formulation);
   sph::probe_reading_rows(r, t0, f, true, out.rows, &fig);
   sph::mass_rows(r, out.rows, "probe lines");
+  // The paper formulation at the same dx, reported beside (docs/solver.md §8: its dissipation reads 5-12 %
+  // low).
+  const SimRun& rp = env.sim(paper_id);
+  std::vector<Row> paper;
+  sph::probe_reading_rows(rp, t0, f, false, paper, nullptr);
+  for (auto& row : paper) row.quantity = "paper formulation: " + row.quantity;
+  out.rows.insert(out.rows.end(), paper.begin(), paper.end());
   const json& m = r.run_json.at("model_tank");
   out.settings = {{"tank", c.tank.spec()},
                   {"fill_m", c.fill},
                   {"dim", c.dim},
                   {"dx_m", c.dx},
+                  {"formulation", c.formulation},
                   {"motion", c.excitation.label},
                   {"window_s", {t0, c.duration}},
                   {"probe_x_m", {m.at("probe_x_m"), m.at("probe_x_outer_m")}},
                   {"alpha", c.alpha},
-                  {"delta", c.delta}};
+                  {"delta", c.delta},
+                  {"paper_alpha", rp.config.alpha},
+                  {"paper_delta", rp.config.delta}};
   return out;
 }
 
@@ -86,7 +100,7 @@ void sph::probe_reading_rows(const SimRun& r, double t0, double f, bool checked,
       {fmt::format("line {:.4f} m (2h) inside the wall", half - x1), x1, odd(p.eta_pos, p.eta_neg)},
       {fmt::format("line {:.4f} m (3h) inside the wall", half - x2), x2,
        odd(p.eta_pos_outer, p.eta_neg_outer)},
-      {"extrapolated to the wall (eta_w + c s^2)", half, odd(p.eta_wall_pos, p.eta_wall_neg)}};
+      {"extrapolated to the wall (tilt -a_g x / g removed, eta_w + c s^2)", half, odd(p.eta_wall_pos, p.eta_wall_neg)}};
   const auto ts = slice(p.t, p.t, t0, c.duration);
   for (const auto& rd : readings) {
     const auto an = interp(ta, analytic::wall_elevation(tank, D, ag, mo, rd.x, 0.0), p.t);
@@ -110,24 +124,36 @@ void sph::probe_reading_rows(const SimRun& r, double t0, double f, bool checked,
 }
 
 /// 2D box 0.6 m long, D = 0.2 m (D/L = 1/3, as the 2D free decay), dx = 0.01 m (L/dx = 60): 0.03 g at half
-/// the first-mode frequency, ramped in over 1.5 forcing periods, then 2.5 steady periods compared. Off
-/// resonance the response barely depends on the damping; alpha = 0.01 with delta-SPH 0.1 as the harmonic
-/// case (docs/solver.md §1 allows it for coarse runs).
-Case probe_lines_case() {  // full level: at L/dx = 60 the readings are 5-12 % low (see the note below)
+/// the first-mode frequency, ramped in over 1.5 forcing periods, then 2.5 steady periods compared. The
+/// accurate formulation (docs/solver.md §8) is checked; the paper formulation with the coarse-run terms of
+/// the harmonic case (alpha = 0.01, delta-SPH 0.1, docs/solver.md §1) is reported beside it.
+Case probe_lines_case() {
   const std::string tank = "box:L=0.6,B=0.6,H=0.4";
-  auto cfg = sph::config(tank, 0.2, 2, 0.01, 8.0);
+  auto make = [&](const std::string& formulation) {
+    auto cfg = sph::config(tank, 0.2, 2, 0.01, 8.0);
+    cfg.formulation = formulation;
+    if (formulation == "paper") cfg.alpha = 0.01, cfg.delta = 0.1;
+    solver::apply_formulation(
+        cfg, [&](std::string_view k) { return formulation == "paper" && (k == "alpha" || k == "delta"); });
+    return cfg;
+  };
+  auto cfg = make("accurate"), paper = make("paper");
   const double f = 0.5 / sph::linear_period(cfg), ramp = 1.5 / f;
-  cfg.duration = std::ceil((ramp + 2.5 / f) * 10.0) / 10.0;
-  cfg.excitation = sph::ramped_harmonic(0.03 * kGravity, f, cfg.duration);
-  cfg.alpha = 0.01, cfg.delta = 0.1;
-  const std::string id = fmt::format("box2d-probes-dx{}", id_number(cfg.dx));
+  for (auto* x : {&cfg, &paper}) {
+    x->duration = std::ceil((ramp + 2.5 / f) * 10.0) / 10.0;
+    x->excitation = sph::ramped_harmonic(0.03 * kGravity, f, x->duration);
+  }
+  const std::string id = fmt::format("box2d-probes-accurate-dx{}", id_number(cfg.dx));
+  const std::string paper_id = fmt::format("box2d-probes-dx{}", id_number(paper.dx));
   Case c;
   c.id = "sph.box2d.probe-lines";
   c.group = "sph";
-  c.title = "Wall elevation readings (2h, 3h, wall extrapolation) against linear theory at their own x, 2D";
-  c.sims = {{id, cfg}};
+  c.title =
+      "Wall elevation readings (2h, 3h, wall extrapolation) against linear theory at their own x, 2D, "
+      "accurate formulation";
+  c.sims = {{id, cfg}, {paper_id, paper}};
   c.settings = {{"tank", tank}, {"fill_m", 0.2}, {"dim", 2}, {"dx_m", 0.01}, {"a0_g", 0.03}, {"f_hz", f}};
-  c.run = [id, ramp, f](const CaseEnv& env) { return run_probe_lines(env, id, ramp, f); };
+  c.run = [id, paper_id, ramp, f](const CaseEnv& env) { return run_probe_lines(env, id, paper_id, ramp, f); };
   return c;
 }
 
