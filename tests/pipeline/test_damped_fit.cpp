@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "slosh/pipeline/analysis.hpp"
+#include "slosh/pipeline/probes.hpp"
 
 namespace an = slosh::pipeline::analysis;
 
@@ -91,4 +92,24 @@ TEST_CASE("fit_energy_decay: the kinetic energy's peaks decay at twice the ampli
   CHECK(d.peaks >= 5);
   CHECK(d.damping == doctest::Approx(o.zeta).epsilon(1e-3));
   CHECK(std::isnan(an::fit_energy_decay(t, e, 0.0).damping));
+}
+
+TEST_CASE("fit_released_tilt and estimate_damping on probes that hold only the wall elevations") {
+  // The study's free decay reads t and the two wall lines only (stage_cases.cpp, free_decay_measure); the
+  // other columns are empty. eta+- = c +- x(t): the antisymmetric part is x without its offset.
+  Oscillator o;
+  o.offset = 0;
+  an::Probes p;
+  for (int i = 0; i <= 800; ++i) {
+    const double t = 0.01 * i;
+    p.t.push_back(t), p.eta_pos.push_back(0.002 + o.x(t)), p.eta_neg.push_back(0.002 - o.x(t));
+  }
+  const auto f = an::fit_released_tilt(p, o.period);
+  // Crossings linear between samples 0.01 s apart, and half-cycle peaks read at samples: (w dt)^2 / 2 =
+  // 0.1 % per peak.
+  CHECK(f.period == doctest::Approx(o.period).epsilon(1e-3));
+  CHECK(f.damping == doctest::Approx(o.zeta).epsilon(0.02));
+  const auto e = an::estimate_damping(p, 0.5 * o.period, o.period, o.zeta);
+  CHECK(e.eta.damping == doctest::Approx(o.zeta).epsilon(1e-6));
+  CHECK(std::isnan(e.shear.damping));  // no base shear read: no estimate, not a crash
 }

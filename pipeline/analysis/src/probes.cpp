@@ -56,9 +56,13 @@ std::vector<double> antisymmetric(const Probes& p) {
 DecayWindow decay_window(const Probes& p, double t0) {
   DecayWindow w;
   const auto a = antisymmetric(p);
+  // A column the caller did not read (the study reads only the elevations) stays empty.
+  auto take = [&](const std::vector<double>& col, std::vector<double>& out, std::size_t i) {
+    if (col.size() == p.t.size()) out.push_back(col[i]);
+  };
   for (std::size_t i = 0; i < p.t.size(); ++i)
     if (p.t[i] >= t0)
-      w.t.push_back(p.t[i]), w.shear.push_back(p.shear[i]), w.eta.push_back(a[i]), w.ke.push_back(p.ke[i]);
+      w.t.push_back(p.t[i]), take(p.shear, w.shear, i), take(a, w.eta, i), take(p.ke, w.ke, i);
   return w;
 }
 

@@ -92,7 +92,7 @@ PulseResult pulse_rows(const SimRun& run, const PulseRes& r, const std::string& 
   rows.push_back(e);
   const double zs[] = {est.shear.damping, est.eta.damping, est.energy.damping};
   const auto [lo, hi] = std::minmax_element(std::begin(zs), std::end(zs));
-  const bool finite = std::all_of(std::begin(zs), std::end(zs), [](double z) { return std::isfinite(z); });
+  const bool finite = std::all_of(std::begin(zs), std::end(zs), [](double v) { return std::isfinite(v); });
   const double spread = finite ? (*hi - *lo) / *hi : kNaN;  // a failed estimate fails the row
   // Three estimators of one decay from different probes must agree: 25 % of the largest (docs/solver.md
   // section 8; measured 1-6 % on the accurate runs).

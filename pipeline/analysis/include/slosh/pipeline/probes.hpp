@@ -35,7 +35,7 @@ std::vector<double> antisymmetric(const Probes& p);
 DecayFit fit_released_tilt(const Probes& p, double T1, double hysteresis = 0.1);
 
 /// The probes of a free decay from time t0 on: time, base shear, antisymmetric wall elevation, kinetic
-/// energy.
+/// energy (a column the Probes do not hold, of another length than t, stays empty).
 struct DecayWindow {
   std::vector<double> t, shear, eta, ke;
 };
