@@ -497,20 +497,23 @@ struct InterpOp {
 };
 
 /// Sums of the wall pressure of Adami, Hu & Adams (2012, eq. 27) at a boundary particle w from the liquid f
-/// around it: w = sum W_wf, pw = sum P_f W_wf, rw = sum rho_f (x_w - x_f) W_wf by component.
-template <int D, KernelKind K>
+/// around it: w = sum W_wf, pw = sum P_f W_wf, rw = sum rho_f (x_w - x_f) W_wf by component; in the pair
+/// loop's type T (the float mirrors with single precision).
+template <int D, KernelKind K, class T = double>
 struct WallPressureOp {
+  using Real = T;
   Kernel<D> ker;
-  Source<D> src;
+  Source<D, T> src;
   struct Acc {
-    double w[kLanes] = {}, pw[kLanes] = {}, rw[D][kLanes] = {};
+    T w[kLanes] = {}, pw[kLanes] = {}, rw[D][kLanes] = {};
   };
   template <bool Moving>
-  [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D>& dr,
-                                          double r2) const {
-    const double W = in ? ker.template w_in<K>(std::sqrt(r2)) : 0.0, rb = src.rho[b];
+  [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D, T> dr,
+                                          T r2) const {
+    const std::size_t k = b * src.stride;
+    const T W = in ? ker.template w_in<K>(std::sqrt(r2)) : T(0), rb = src.rho[k];
     s.w[j] += W;
-    s.pw[j] += W * src.p_rho2[b] * rb * rb;
+    s.pw[j] += W * src.p_rho2[k] * rb * rb;
     for_dims<D>([&](auto d) { s.rw[d][j] += W * rb * dr[d]; });
   }
 };

@@ -61,6 +61,16 @@ template <int D, bool Moving, class P, class Op, class Acc>
   for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, how);
 }
 
+// The pair loops (rate_cells, wall_cells) are compiled for AVX-512 and AVX2 besides the portable baseline and
+// the best the CPU supports is chosen at load time (GCC function multi-versioning), unless the whole build
+// targets the build machine (SLOSH_NATIVE). All variants sum in the same order; they may differ in the last
+// bits (FMA contraction).
+#if defined(SLOSH_DISPATCH) && defined(__x86_64__) && defined(__GNUC__)
+#define SLOSH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SLOSH_CLONES
+#endif
+
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 
 Params make_params(const SimulationConfig& c, const TankModel& m);
@@ -87,8 +97,8 @@ class Sim {
   std::vector<EvalStats> blocks;
   EvalStats last;  ///< stats of the last evaluation
 
-  /// One time step of length h (clipped by the caller to land on output times); ag_n and ag_half are the
-  /// ground accelerations at t and t + h/2, m/s^2.
+  /// One time step of length h (the caller shortens it only to land on the run's end); ag_n and ag_half are
+  /// the ground accelerations at t and t + h/2, m/s^2.
   void advance(double h, double ag_n, double ag_half);
   /// Counting sort of the liquid by cell; `mid_step` also permutes the start-of-step copies.
   void sort_fluid(bool mid_step);

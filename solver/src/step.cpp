@@ -9,15 +9,6 @@ namespace slosh::solver::detail {
 
 namespace {
 
-// The rate loop is compiled for AVX-512 and AVX2 besides the portable baseline and the best the CPU supports
-// is chosen at load time (GCC function multi-versioning), unless the whole build targets the build machine
-// (SLOSH_NATIVE). All variants sum in the same order; they may differ in the last bits (FMA contraction).
-#if defined(SLOSH_DISPATCH) && defined(__x86_64__) && defined(__GNUC__)
-#define SLOSH_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define SLOSH_CLONES
-#endif
-
 /// The rate op of particle a of `own` (liquid if Moving, else boundary: at rest), gathering from the liquid
 /// `fs` first; also sets xa, its position in the pair type T. pr_a = P/rho^2 in double (the tensile term).
 template <int D, KernelKind K, class T, bool General, bool Moving>
@@ -44,6 +35,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   const PairConsts<T> pc(p), pc_wall(p.wall_pairs()), pc_from_wall(p.wall_pairs_from_wall());
   const T rc2 = T(p.rc2);
   const Compaction how = p.compaction;
+  const bool adami = p.adami;
   std::array<T, D> hydro{};  // Fourtakas et al. (2019): rho0 b / c0^2 (RateOp::hydro)
   if (p.fourtakas) {
     const double k = p.rho0 / (p.c0 * p.c0);
@@ -62,8 +54,12 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       op.diffuse = T(p.delta_hc0), op.hydro = hydro;
       typename RateOp<D, K, T, General>::Acc s{};
       gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);
+      const double from_liquid_x = adami ? lane_sum(s.acc[0]) : 0.0;
       op.src = bs, op.p = pc_wall;
       gather<D, false>(grid, rows, grid.bstart, bs.x, xa, rc2, op, s, how);
+      // Adami walls: the force on the walls along x is minus the liquid's acceleration from its wall pairs
+      // (the same pair term, summed on this side), so the boundary loop below needs only the roof.
+      if (adami) st.wall_fx -= p.mass * (lane_sum(s.acc[0]) - from_liquid_x);
       // Body forces in the tank frame: gravity and f_frame = -a_g along x (docs/solver.md, Excitation).
       double amag = 0.0, umag = 0.0, check = 0.0;
       for (int d = 0; d < D; ++d) {
@@ -88,7 +84,10 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     // Boundary particles: the continuity equation from liquid neighbours (boundaries are at rest), and the
     // force of the liquid on them, m_a times the pair terms with the liquid-wall constants: the reaction to
     // the liquid's acceleration from these pairs (momentum-consistent probes, docs/solver.md section 3).
+    // Adami walls take their density from the liquid (walls.cpp) and their x force from the liquid's side
+    // (above): only the roof's vertical force is summed here.
     for (std::size_t a = b0; a < b1; ++a) {
+      if (adami && bd.type[a] != kRoof) continue;
       std::array<T, D> xa;
       // Not const: with a const op GCC 12 left this lane loop scalar in the AVX2 clone (perf: 17 % of the
       // rate loop's samples in scalar float math before, 6 % after).
@@ -97,7 +96,7 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
       gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);
       bd.drho[a] = lane_sum(s.cont);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
-      st.wall_fx += p.mass_b * lane_sum(s.acc[0]);
+      if (!adami) st.wall_fx += p.mass_b * lane_sum(s.acc[0]);
       if (bd.type[a] == kRoof) st.roof_fz += p.mass_b * lane_sum(s.acc[D - 1]);
     }
   }

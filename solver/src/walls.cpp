@@ -13,38 +13,54 @@
 
 namespace slosh::solver::detail {
 
+namespace {
+
+/// The wall state of the boundary particles of cells [lo, hi) under the body force `body`, with the pair
+/// loop's arithmetic T and candidate compaction (its float mirrors are current after equation_of_state()).
+template <int D, KernelKind K, class T>
+SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, std::size_t lo, std::size_t hi) {
+  const Params& p = sim.p;
+  const Grid<D>& grid = sim.grid;
+  Boundary<D>& bd = sim.bd;
+  const Source<D, T> fs = source_t<D, T>(sim.f), bs = source_t<D, T>(bd);
+  const WallPressureOp<D, K, T> op{sim.ker, fs};
+  const T rc2 = T(p.rc2);
+  Rows<D> rows{};
+  for (std::size_t c = lo; c < hi; ++c) {
+    const std::size_t b0 = grid.bstart[c], b1 = grid.bstart[c + 1];
+    if (b0 == b1) continue;
+    grid.rows(grid.unlinear(c), rows);
+    for (std::size_t a = b0; a < b1; ++a) {
+      std::array<T, D> xa;
+      for (int d = 0; d < D; ++d) xa[d] = bs.x[d][a];
+      typename WallPressureOp<D, K, T>::Acc s{};
+      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, p.compaction);
+      const double w = lane_sum(s.w);
+      double P = 0.0;
+      if (w > 0.0) {
+        P = lane_sum(s.pw);
+        for (int d = 0; d < D; ++d) P += body[d] * lane_sum(s.rw[d]);
+        P /= w;
+      }
+      // No suction from a wall (as the dynamic boundary's rho >= rho0): a wall particle at the free surface
+      // would otherwise hold the liquid back as it falls away.
+      const double rho = p.rho0 * std::pow(1.0 + std::max(P, 0.0) / p.B, 1.0 / p.gamma);
+      bd.rho[a] = rho;
+      sim.eos(rho, bd.p_rho2[a], bd.rec.data() + a * kRecB);
+    }
+  }
+}
+
+}  // namespace
+
 template <int D>
 template <KernelKind K>
 void Sim<D>::adami_k(double ag) {
-  const Source<D> fs = source(f);
   Vec<D> body{};
   body[0] = -ag, body[D - 1] = -p.g;
+  const bool single = cfg.precision == "single";
   parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
-    Rows<D> rows{};
-    for (std::size_t c = lo; c < hi; ++c) {
-      const std::size_t b0 = grid.bstart[c], b1 = grid.bstart[c + 1];
-      if (b0 == b1) continue;
-      grid.rows(grid.unlinear(c), rows);
-      for (std::size_t a = b0; a < b1; ++a) {
-        const WallPressureOp<D, K> op{ker, fs};
-        Vec<D> xa;
-        for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a];
-        typename WallPressureOp<D, K>::Acc s{};
-        gather<D, true>(grid, rows, grid.fstart, fs.x, xa, p.rc2, op, s);
-        const double w = lane_sum(s.w);
-        double P = 0.0;
-        if (w > 0.0) {
-          P = lane_sum(s.pw);
-          for (int d = 0; d < D; ++d) P += body[d] * lane_sum(s.rw[d]);
-          P /= w;
-        }
-        // No suction from a wall (as the dynamic boundary's rho >= rho0): a wall particle at the free surface
-        // would otherwise hold the liquid back as it falls away.
-        const double rho = p.rho0 * std::pow(1.0 + std::max(P, 0.0) / p.B, 1.0 / p.gamma);
-        bd.rho[a] = rho;
-        eos(rho, bd.p_rho2[a], bd.rec.data() + a * kRecB);
-      }
-    }
+    single ? wall_cells<D, K, float>(*this, body, lo, hi) : wall_cells<D, K, double>(*this, body, lo, hi);
   });
 }
 

@@ -77,17 +77,26 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
   c.formulation = "accurate";
   apply_formulation(c, [](std::string_view) { return false; });
   c.initial_tilt = 0.04;  // not at rest: the sums are not symmetric
-  detail::Sim<2> s(c);
-  s.equation_of_state();
-  const double ag = 1.5;
-  s.wall_state(ag);
+  // The cell gather equals the brute-force sum: to double round-off, and in single precision (the pair
+  // loop's float mirrors) to a worst-case float accumulation, n eps = 30 neighbours x 6e-8 < 2e-6 of rho g D.
   std::size_t wet = 0, bottom = 0;
-  double worst = 0, worst_rest = 0;
-  for (std::size_t k = 0; k < s.bd.n; ++k) {
-    const double P = s.pressure(s.bd.rho[k]), ref = std::max(adami_brute(s, k, ag), 0.0);
-    worst = std::max(worst, std::abs(P - ref) / (s.p.rho0 * s.p.g * c.fill));
-    wet += ref > 0 ? 1 : 0;
+  for (const auto& [precision, bound] : {std::pair{"double", 1e-9}, std::pair{"single", 2e-6}}) {
+    c.precision = precision;
+    detail::Sim<2> s(c);
+    s.equation_of_state();
+    const double ag = 1.5;
+    s.wall_state(ag);
+    double worst = 0;
+    wet = 0;
+    for (std::size_t k = 0; k < s.bd.n; ++k) {
+      const double P = s.pressure(s.bd.rho[k]), ref = std::max(adami_brute(s, k, ag), 0.0);
+      worst = std::max(worst, std::abs(P - ref) / (s.p.rho0 * s.p.g * c.fill));
+      wet += ref > 0 ? 1 : 0;
+    }
+    CAPTURE(precision);
+    CHECK(worst < bound);
   }
+  double worst_rest = 0;
   // At rest (no tilt, ag = 0) the bottom's first layer, dx/2 below the liquid, carries the hydrostatic
   // pressure rho0 g (D + dx/2) to the liquid's own density error (about g D / c0^2 = 0.4 % at c0 = 15
   // sqrt(gD)) and the kernel sums' (the lattice's Shepard sums of W are exact to 1e-3): 1 %.
@@ -106,7 +115,6 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
   CAPTURE(bottom);
   CHECK(wet > 50);
   CHECK(bottom > 10);
-  CHECK(worst < 1e-9);  // the cell gather equals the brute-force sum to round-off
   CHECK(worst_rest < 0.01);
 }
 
