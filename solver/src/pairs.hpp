@@ -58,6 +58,14 @@ struct Params {
   Compaction compaction = Compaction::Portable;  ///< the float neighbour search's path (the CPU's best)
   int shepard_every = 30;
   KernelKind kernel = KernelKind::CubicSpline;
+  /// The body force per unit mass in the tank frame at ground acceleration ag: (-a_g, [0,] -g), m/s^2
+  /// (docs/solver.md, Excitation); the Adami wall pressure and the Fourtakas correction use it.
+  template <int D>
+  std::array<double, D> body_force(double ag) const {
+    std::array<double, D> b{};
+    b[0] = -ag, b[D - 1] = -g;
+    return b;
+  }
   /// The constants of a liquid-wall pair seen from the liquid particle: the viscosity scaled by wall_visc,
   /// the neighbour's mass the boundary's.
   Params wall_pairs() const {

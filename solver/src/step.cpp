@@ -39,7 +39,8 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   std::array<T, D> hydro{};  // Fourtakas et al. (2019): rho0 b / c0^2 (RateOp::hydro)
   if (p.fourtakas) {
     const double k = p.rho0 / (p.c0 * p.c0);
-    hydro[0] = T(-ag * k), hydro[D - 1] = T(-p.g * k);
+    const auto b = p.body_force<D>(ag);
+    for (int d = 0; d < D; ++d) hydro[d] = T(b[d] * k);
   }
   EvalStats st;
   Rows<D> rows{};

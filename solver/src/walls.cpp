@@ -56,8 +56,7 @@ SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, std::size_t lo, st
 template <int D>
 template <KernelKind K>
 void Sim<D>::adami_k(double ag) {
-  Vec<D> body{};
-  body[0] = -ag, body[D - 1] = -p.g;
+  const Vec<D> body = p.body_force<D>(ag);
   const bool single = cfg.precision == "single";
   parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
     single ? wall_cells<D, K, float>(*this, body, lo, hi) : wall_cells<D, K, double>(*this, body, lo, hi);
