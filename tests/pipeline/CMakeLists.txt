@@ -17,7 +17,8 @@ target_include_directories(test_pipeline_distribute PRIVATE ${PROJECT_SOURCE_DIR
                                                             ${PROJECT_SOURCE_DIR}/pipeline/dag/src)
 # End-to-end `slosh study --preset smoke` (budget: a few minutes on 2 cores).
 slosh_add_test(test_pipeline_study_run SOURCES test_study_run.cpp LIBS nlohmann_json::nlohmann_json LABEL validation)
-target_compile_definitions(test_pipeline_study_run PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>")
+target_compile_definitions(test_pipeline_study_run PRIVATE SLOSH_BIN="$<TARGET_FILE:slosh>"
+                                                       SLOSH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_pipeline_study_run slosh)
 
 # `slosh study` under mpirun and as job-array shards, against a local run of the same study (loopback; a few

@@ -129,3 +129,29 @@ TEST_CASE("study without --records uses the synthetic fallbacks, loudly") {
   fs::remove(err);
   fs::remove(err.string() + ".out");
 }
+
+TEST_CASE("study: the damping check's free decay runs and reports its period and damping") {
+  // The three-case study's tank with periods.damping_check on (every preset but quick turns it off): a
+  // 0.3 m tilt released at dx = 0.3 m, 5 s. The fit reads only the wall elevations the stage loads.
+  std::string text = slosh::read_text_file(fs::path(SLOSH_TEST_DATA) / "three-cases.toml");
+  const std::string off = "damping_check = false";
+  REQUIRE(text.find(off) != std::string::npos);
+  text.replace(text.find(off), off.size(),
+               "damping_check = true\nfree_decay_duration = 5.0\nfree_decay_amplitude = 0.3");
+  const fs::path out = fresh("freedecay"), err = out.string() + ".err", toml = out.string() + ".toml";
+  slosh::write_text_atomic(toml, text);
+  const int rc = run_slosh("study '" + toml.string() +
+                               "' --preset tests --quiet --only 'freedecay/*' --out '" + out.string() + "'",
+                           err);
+  MESSAGE("stderr: " << slosh::read_text_file(err));
+  REQUIRE(rc == 0);
+  const json m = json::parse(slosh::read_text_file(out / "manifest.json"));
+  const json& fd = m["tasks"]["freedecay/rect-67"]["outputs"];
+  CHECK(fd["crossings"].get<int>() >= 3);
+  REQUIRE(fd.contains("period_s"));
+  REQUIRE(fd.contains("damping_ratio"));
+  CHECK(fd["period_s"].get<double>() > 0);
+  CHECK(fd["damping_ratio"].get<double>() > 0);
+  fs::remove_all(out);
+  for (const auto& f : {err, toml, fs::path(err.string() + ".out")}) fs::remove(f);
+}
