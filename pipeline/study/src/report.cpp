@@ -130,8 +130,9 @@ void measurement_section(std::ostream& o, const Context& c, const Study& st) {
       "<p>The wall elevation is read on vertical lines {0:.3f} m ({1}h, h = {2:.3f} m) and {3:.3f} m inside "
       "the walls normal to x (central plane; cylinder: theta = 0 and pi): a line at h lies in the liquid "
       "layer that dynamic boundary particles pin and reads 25-40 % low. The analytic model is evaluated at "
-      "the same x. Table 3's amplitude at the wall is extrapolated through the two lines as eta_w + c s^2 "
-      "(s: distance from the wall), since d eta/dx = 0 at a vertical wall. The roof force is the peak over "
+      "the same x. Table 3's amplitude at the wall is extrapolated through the two lines: the tank-frame "
+      "tilt -(a_g/g) x removed, eta_w + c s^2 fitted (s: distance from the wall; the sloshing modes have "
+      "d eta/dx = 0 at a vertical wall), the tilt at the wall added back. The roof force is the peak over "
       "every time step and its impulse is summed over the steps (an impact lasts milliseconds).</p>\n",
       st.solver.probe_inset_h * h, st.solver.probe_inset_h, h, (st.solver.probe_inset_h + 1) * h);
   o << "<table><tr><th>case</th><th>still depth (m)</th><th>freeboard (m)</th><th>2h (m)</th>"
@@ -214,7 +215,7 @@ const char* kHow =
     "still-water "
     "depth is the requested one exactly (the liquid layers are D / round(D/dx) apart); wall elevation on "
     "vertical probe lines 2h and 3h inside the walls (solver.probe_inset_h, y = 0), extrapolated to the "
-    "wall as eta_w + c s^2.</li>"
+    "wall as eta_w + c s^2 after removing the tank-frame tilt -(a_g/g) x.</li>"
     "<li><b>Analytic</b>: Veletsos (1984) modal time history on the same window from rest, evaluated at the "
     "SPH probe's x position (and at the wall for Table 3).</li>"
     "<li><b>Table 1</b>: Pearson correlation of SPH and analytic elevation at the +x probe line over the "

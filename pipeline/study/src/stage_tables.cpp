@@ -176,8 +176,9 @@ json table3(Context& c, const Study& st) {
   md << fmt::format(
       "# Table 3 - maximum wave amplitude at the wall and maximum roof force\n\n"
       "Amplitude: max over both walls of the SPH free-surface elevation above the still level (m), "
-      "extrapolated to the wall from the lines {0} and {0} + h inside it as eta_w + c s^2 (s: distance from "
-      "the wall; d eta/dx = 0 at a wall); analytic: Veletsos at the wall. Roof force: max upward SPH force "
+      "extrapolated to the wall from the lines {0} and {0} + h inside it: the tilt -(a_g/g) x removed, "
+      "eta_w + c s^2 fitted (s: distance from the wall; the sloshing modes have d eta/dx = 0 at a wall), the "
+      "tilt at the wall added back; analytic: Veletsos at the wall. Roof force: max upward SPH force "
       "on "
       "the roof over every time step (kN). Cells marked (!) are not resolved at this dx (footnotes); their "
       "numbers are kept beside the flag.\n\n",
