@@ -480,9 +480,9 @@ std::vector<Case> sph_cases(Level level) {
                              "3 % (docs/solver.md §6 test 4, 3D coarse)"}));
   }
   cs.push_back(harmonic_case("sph.box2d.harmonic", box2h, 0.4, 2, 0.02));
-  // Each wall elevation reading against the modal solution at its own x, 3 % at L/dx = 60: full level (at
-  // alpha 0.01 + delta 0.1 the readings are 5 % (wall), 7 % (2h) and 12 % (3h) low, the forced response of
-  // the dynamic-boundary solver; the quick harmonic case reports the same rows at L/dx = 30).
+  // Each wall elevation reading against the modal solution at its own x, 3 % at L/dx = 60, on the accurate
+  // formulation (the paper's beside: its lines read 7 % (2h) and 12 % (3h) low); full level, two 2D runs
+  // of about 2 min. The quick harmonic case reports the same rows at L/dx = 30.
   if (!quick) cs.push_back(probe_lines_case());
   if (!quick) {
     cs.push_back(harmonic_case("sph.box3d.harmonic", box3d, 0.7, 3, 0.1));
