@@ -7,7 +7,7 @@ target_include_directories(verify_unit PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/ve
 # need nothing under ../shared must pass (exit 0) in any clone. verify_quick_data: those that read the
 # records or the published spectra; when the shared data is absent they are skipped and ctest reports
 # SKIPPED through exit code 77. verify_quick is the longest test (800 s alone on an idle AVX2-only 2-core
-# EPYC, 920 s of one core the 3D decay): its COST makes a fresh build's ctest start it first, beside the
+# EPYC, 694 s of one core the 3D decay): its COST makes a fresh build's ctest start it first, beside the
 # rest, instead of last; its TIMEOUT is a hang guard with room for a slower machine, not a speed bound.
 add_test(NAME verify_quick
          COMMAND slosh verify --level quick --data none --out ${CMAKE_CURRENT_BINARY_DIR}/verify-quick --quiet
