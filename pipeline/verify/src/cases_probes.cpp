@@ -100,7 +100,8 @@ void sph::probe_reading_rows(const SimRun& r, double t0, double f, bool checked,
       {fmt::format("line {:.4f} m (2h) inside the wall", half - x1), x1, odd(p.eta_pos, p.eta_neg)},
       {fmt::format("line {:.4f} m (3h) inside the wall", half - x2), x2,
        odd(p.eta_pos_outer, p.eta_neg_outer)},
-      {"extrapolated to the wall (tilt -a_g x / g removed, eta_w + c s^2)", half, odd(p.eta_wall_pos, p.eta_wall_neg)}};
+      {"extrapolated to the wall (tilt -a_g x / g removed, eta_w + c s^2)", half,
+       odd(p.eta_wall_pos, p.eta_wall_neg)}};
   const auto ts = slice(p.t, p.t, t0, c.duration);
   for (const auto& rd : readings) {
     const auto an = interp(ta, analytic::wall_elevation(tank, D, ag, mo, rd.x, 0.0), p.t);
