@@ -50,8 +50,7 @@ CaseOutput run_probe_lines(const CaseEnv& env, const std::string& id, const std:
       c.tank.spec(), c.dx, c.formulation);
   sph::probe_reading_rows(r, t0, f, true, out.rows, &fig);
   sph::mass_rows(r, out.rows, "probe lines");
-  // The paper formulation at the same dx, reported beside (docs/solver.md §8: its dissipation reads 5-12 %
-  // low).
+  // The paper formulation at the same dx, reported beside (docs/solver.md §3: its lines read 7-12 % low).
   const SimRun& rp = env.sim(paper_id);
   std::vector<Row> paper;
   sph::probe_reading_rows(rp, t0, f, false, paper, nullptr);
