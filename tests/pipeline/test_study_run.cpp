@@ -131,7 +131,7 @@ TEST_CASE("study without --records uses the synthetic fallbacks, loudly") {
 }
 
 TEST_CASE("study: the damping check's free decay runs and reports its period and damping") {
-  // The three-case study's tank with periods.damping_check on (every preset but quick turns it off): a
+  // The three-case study's tank with periods.damping_check on (the test presets turn it off): a
   // 0.3 m tilt released at dx = 0.3 m, 5 s. The fit reads only the wall elevations the stage loads.
   std::string text = slosh::read_text_file(fs::path(SLOSH_TEST_DATA) / "three-cases.toml");
   const std::string off = "damping_check = false";
