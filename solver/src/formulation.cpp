@@ -39,7 +39,10 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       {"shepard_every", "0"},
       {"xsph", "0"},
       {"boundary", "adami"},
-      {"boundary_layers", fmt::format("{}", static_cast<int>(std::ceil(2.0 * h_dx - 1e-9)))},  // full support
+      // Layer k lies (k + 1/2) dx behind the wall surface: the layers a liquid particle on the surface
+      // reaches (within 2h), 3 at h = 1.59 dx. A further layer is seen only by liquid 2h/dx - 1/2 - floor(..)
+      // dx (here 0.32 dx) past the surface.
+      {"boundary_layers", fmt::format("{}", static_cast<int>(std::ceil(2.0 * h_dx - 0.5 - 1e-9)))},
   };
 }
 

@@ -1,11 +1,13 @@
 // The pieces of the accurate formulation (docs/solver.md section 8), each against a reference that does not
 // come from the code under test: the named formulation's settings and their precedence, the Adami wall
 // pressure against a brute-force evaluation of its formula and against hydrostatics, the Fourtakas term on
-// a hydrostatic density field, and the resonant pulse's excitation.
+// a hydrostatic density field, the wall layers liquid can reach (against a run with one more), and the
+// resonant pulse's excitation.
 #include <doctest/doctest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "slosh/solver/config_fields.hpp"
 #include "slosh/solver/simulation.hpp"
@@ -27,7 +29,7 @@ TEST_CASE("accurate: the named formulation sets its fields, except those given e
   CHECK(c.shepard_every == 0);
   CHECK(c.coefsound == 15.0);
   CHECK(c.coefh == 0.92);         // the paper's h = 1.59 dx in 3D
-  CHECK(c.boundary_layers == 4);  // ceil(2h/dx)
+  CHECK(c.boundary_layers == 3);  // ceil(2h/dx - 1/2): the layers liquid on the wall surface reaches
   CHECK(std::none_of(applied.begin(), applied.end(), [](const auto& s) { return s.field == "alpha"; }));
   c.validate();
   SimulationConfig d;
@@ -116,6 +118,56 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
   CHECK(wet > 50);
   CHECK(bottom > 10);
   CHECK(worst_rest < 0.01);
+}
+
+TEST_CASE("accurate: liquid shaken against the walls never reaches a fourth layer, which changes nothing") {
+  // Layer k lies (k + 1/2) dx behind the wall surface: at h = 1.59 dx a liquid particle reaches the fourth
+  // (3.5 dx) only from 0.32 dx past the surface. Shaken at 0.5 g the liquid runs up one wall and falls on the
+  // other; in double precision the run with four layers equals the accurate set's three to round-off (their
+  // grids differ, so the sums run in another order: 1e-16 per sum over 2000 steps, bound 1e-9 dx).
+  SimulationConfig c;
+  c.dim = 2;
+  c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.5");
+  c.fill = 0.3;
+  c.dx = 0.02;
+  c.formulation = "accurate";
+  c.precision = "double";
+  apply_formulation(c, [](std::string_view) { return false; });
+  REQUIRE(c.boundary_layers == 3);
+  SimulationConfig c4 = c;
+  c4.boundary_layers = 4;
+  detail::Sim<2> s3(c), s4(c4);
+  const double ag0 = 0.5 * s3.p.g, dx = c.dx, reach = 3.0 * dx;  // beyond 3 dx behind the surface: layer 4
+  const auto& m = s4.model;
+  double closest = 1e9;  // smallest distance from a liquid particle to a fourth-layer particle, m
+  for (int k = 0; k < 2000; ++k) {
+    const double ag = ag0 * std::sin(2.0 * M_PI * 1.2 * s4.t),
+                 agh = ag0 * std::sin(2.0 * M_PI * 1.2 * (s4.t + 0.5 * s4.dt));
+    const double h = s4.dt;
+    s3.advance(h, ag, agh);
+    s4.advance(h, ag, agh);
+    s4.dt = s3.dt = std::min(s3.cfl_dt(), s4.cfl_dt());
+    if (k % 50 != 49) continue;
+    for (std::size_t b = 0; b < s4.bd.n; ++b) {
+      const double x = s4.bd.x[0][b], z = s4.bd.x[1][b];
+      if (std::abs(x) < m.half_x + reach && z > -reach && z < m.height + reach) continue;
+      for (std::size_t a = 0; a < s4.f.n; ++a)
+        closest = std::min(closest, std::hypot(s4.f.x[0][a] - x, s4.f.x[1][a] - z));
+    }
+  }
+  std::vector<double> x3(2 * s3.f.n), x4(2 * s4.f.n);
+  REQUIRE(s3.f.n == s4.f.n);
+  for (std::size_t a = 0; a < s3.f.n; ++a)
+    for (int d = 0; d < 2; ++d) x3[2 * s3.f.id[a] + d] = s3.f.x[d][a], x4[2 * s4.f.id[a] + d] = s4.f.x[d][a];
+  double worst = 0, moved = 0;
+  for (std::size_t i = 0; i < x3.size(); ++i) worst = std::max(worst, std::abs(x3[i] - x4[i]));
+  for (std::size_t a = 0; a < s4.f.n; ++a) moved = std::max(moved, std::abs(s4.f.v[0][a]));
+  CAPTURE(closest / dx);
+  CAPTURE(worst / dx);
+  CAPTURE(s4.t);
+  CHECK(moved > 0.1);  // the liquid really sloshes (m/s)
+  CHECK(closest > 2.0 * s4.p.h);
+  CHECK(worst < 1e-9 * dx);
 }
 
 TEST_CASE("accurate: the Fourtakas density diffusion vanishes on a hydrostatic density field") {
