@@ -247,10 +247,22 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
         CHECK_MESSAGE((fresh || it->second == cfg), s.id);
       }
   }
-  // 3D free decay at the paper's coefh and the cubic-spline rest case: full only (quick's budget; see
-  // cases_sph.cpp).
-  for (const char* id : {"sph.box3d.decay", "sph.cyl3d.decay", "sph.box3d.hydrostatic-cubic"})
+  // 3D free decay at the paper's coefh, the cubic-spline rest case and Kobe at 0.6 g in 3D: full only
+  // (quick's budget; see cases_sph.cpp, cases_kobe.cpp).
+  for (const char* id : {"sph.box3d.decay", "sph.cyl3d.decay", "sph.box3d.hydrostatic-cubic",
+                         "kobe.box3d-0.6g", "kobe.box3d-0.6g-paper"}) {
     CHECK_MESSAGE(has(f, id), id);
+    CHECK_MESSAGE(!has(q, id), id);
+  }
+  // The strong-motion pair: one record, the two formulations, the accurate one checked (shared data needed).
+  for (const auto& c : f)
+    if (c.id.starts_with("kobe.box3d")) {
+      CHECK(c.shared_files == std::vector<std::string>{"records/kobe_1995_KJMA_000.AT2"});
+      REQUIRE(c.sims.size() == 1);
+      CHECK(c.sims[0].config.formulation == (c.id.ends_with("-paper") ? "paper" : "accurate"));
+      CHECK(c.sims[0].config.duration == 14.0);
+      CHECK(c.sims[0].whole_budget);
+    }
 }
 
 TEST_CASE("check names: parse_check inverts to_string and refuses an unknown word") {
