@@ -3,10 +3,9 @@
 // - at low intensity, PGA 0.05 g, where the wave stays linear (peak ~ 0.04 m at the wall of the study's 3 m
 //   box at 67 %, against 0.48 m at 0.6 g: docs/solver.md §1): correlation >= 0.9 over 0-10 s (docs/study.md
 //   §5), 2D, paper formulation;
-// - at the study's 0.6 g, 3D box at dx 0.1 m on the accurate formulation (docs/solver.md §8): correlation >=
-// 0.85
-//   over 0-14 s of motion (DualSPHysics with the paper's settings on the same input: 0.49); the paper
-//   formulation's run beside it is reported, not checked.
+// - at the study's 0.6 g, 3D box at dx 0.1 m on the accurate formulation (docs/solver.md §8): correlation
+//   >= 0.85 over 0-14 s of motion (DualSPHysics with the paper's settings on the same input: 0.49); the
+//   paper formulation's run beside it is reported, not checked.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -104,7 +103,8 @@ Case kobe_case(const std::string& cid, const KobeSpec& k, const std::filesystem:
     cfg.excitation =
         solver::Excitation::from_record(ag, fmt::format("kobe_1995_KJMA_000.AT2 scaled to {} g", k.pga_g));
   }
-  // The 3D runs are long (about half an hour on two cores at dx 0.1 m): all threads, after the rest.
+  // The 3D runs are long (the accurate one 97 min on two cores at dx 0.1 m, shared with a CI run): all
+  // threads, after the rest.
   c.sims = {{id, cfg, k.dim == 3}};
   c.run = [id, ag, k](const CaseEnv& env) { return run_kobe(env, id, ag, k); };
   return c;
