@@ -39,9 +39,8 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       {"shepard_every", "0"},
       {"xsph", "0"},
       {"boundary", "adami"},
-      // Layer k lies (k + 1/2) dx behind the wall surface: the layers a liquid particle on the surface
-      // reaches (within 2h), 3 at h = 1.59 dx. A further layer is seen only by liquid 2h/dx - 1/2 - floor(..)
-      // dx (here 0.32 dx) past the surface.
+      // Layer k lies (k + 1/2) dx behind the wall surface: the layers liquid on the surface reaches within
+      // 2h, 3 at h = 1.59 dx. A fourth (3.5 dx) is within 2h only of liquid 0.32 dx past the surface.
       {"boundary_layers", fmt::format("{}", static_cast<int>(std::ceil(2.0 * h_dx - 0.5 - 1e-9)))},
   };
 }
