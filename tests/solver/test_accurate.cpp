@@ -68,16 +68,23 @@ double adami_brute(const detail::Sim<D>& s, std::size_t k, double ag) {
   return w > 0 ? pw / w : 0.0;
 }
 
-}  // namespace
-
-TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all liquid particles") {
+/// The 2D test tank (0.6 m wide, 0.3 m of liquid at dx 0.02 m) on the accurate formulation.
+SimulationConfig accurate_tank_2d(const char* precision) {
   SimulationConfig c;
   c.dim = 2;
   c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.5");
   c.fill = 0.3;
   c.dx = 0.02;
   c.formulation = "accurate";
+  c.precision = precision;
   apply_formulation(c, [](std::string_view) { return false; });
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all liquid particles") {
+  SimulationConfig c = accurate_tank_2d("single");
   c.initial_tilt = 0.04;  // not at rest: the sums are not symmetric
   // The cell gather equals the brute-force sum: to double round-off, and in single precision (the pair
   // loop's float mirrors) to a worst-case float accumulation, n eps = 30 neighbours x 6e-8 < 2e-6 of rho g D.
@@ -125,14 +132,7 @@ TEST_CASE("accurate: liquid shaken against the walls never reaches a fourth laye
   // (3.5 dx) only from 0.32 dx past the surface. Shaken at 0.5 g the liquid runs up one wall and falls on the
   // other; in double precision the run with four layers equals the accurate set's three to round-off (their
   // grids differ, so the sums run in another order: 1e-16 per sum over 2000 steps, bound 1e-9 dx).
-  SimulationConfig c;
-  c.dim = 2;
-  c.tank = slosh::Tank::parse("box:L=0.6,B=0.6,H=0.5");
-  c.fill = 0.3;
-  c.dx = 0.02;
-  c.formulation = "accurate";
-  c.precision = "double";
-  apply_formulation(c, [](std::string_view) { return false; });
+  SimulationConfig c = accurate_tank_2d("double");
   REQUIRE(c.boundary_layers == 3);
   SimulationConfig c4 = c;
   c4.boundary_layers = 4;
