@@ -3,7 +3,7 @@
 // the paper's settings). `--tank box:L=3,B=3,H=3` gives the study's rectangular 67 % tank. `--formulation
 // accurate` times that formulation and then the paper's on the same case, and prints their ratios (cost per
 // step, time to solution). Usage: sph [--tank SPEC] [--fill D] [--dx S] [--steps N] [--threads N] [--dim 2|3]
-// [--kernel K] [--formulation paper|accurate]
+// [--kernel K] [--formulation paper|accurate] [--integrator NAME]
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -40,10 +40,13 @@ int main(int argc, char** argv) {
         c.kernel = next();
       else if (a == "--formulation")
         c.formulation = next();
+      else if (a == "--integrator")
+        c.integrator = next();
       else if (a == "--help" || a == "-h") {
         std::printf(
             "usage: sph [--tank box:L=3.5,B=2.5,H=3] [--fill 2] [--dx 0.05] [--steps 20] [--threads 0]\n"
             "           [--dim 3] [--kernel cubic-spline] [--formulation paper|accurate]\n"
+            "           [--integrator predictor-corrector|symplectic|verlet]\n"
             "example: sph --tank box:L=3,B=3,H=3 --dx 0.05 --steps 20 --threads 2\n");
         return 0;
       } else
@@ -74,6 +77,7 @@ int main(int argc, char** argv) {
     if (c.formulation != "paper") {
       auto pc = paper;
       pc.formulation = "paper";
+      pc.integrator = slosh::solver::SimulationConfig{}.integrator;  // the paper's
       const auto rp = slosh::solver::run_benchmark(pc, steps);
       const double cost = r.wall_s / r.steps, cost_p = rp.wall_s / rp.steps;
       const double dt_p = rp.simulated_s / rp.steps;

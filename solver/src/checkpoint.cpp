@@ -59,6 +59,11 @@ void save_checkpoint(const std::filesystem::path& path, const Sim<D>& s, const B
         put_array(o, s.f.rho, s.f.n);
         put_array(o, s.f.id, s.f.n);
         put_array(o, s.bd.rho, s.bd.n);
+        if (s.p.verlet) {  // the state at n - 1
+          for (int d = 0; d < D; ++d) put_array(o, s.f.v_n[d], s.f.n);
+          put_array(o, s.f.rho_n, s.f.n);
+          put_array(o, s.bd.rho_n, s.bd.n);
+        }
       },
       true);
 }
@@ -94,6 +99,11 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
   r.get_array(s.f.rho, nf);
   r.get_array(s.f.id, nf);
   r.get_array(s.bd.rho, nb);
+  if (s.p.verlet) {
+    for (int d = 0; d < D; ++d) r.get_array(s.f.v_n[d], nf);
+    r.get_array(s.f.rho_n, nf);
+    r.get_array(s.bd.rho_n, nb);
+  }
 }
 
 template void save_checkpoint<2>(const std::filesystem::path&, const Sim<2>&, const Bookkeeping&,

@@ -151,9 +151,9 @@ std::vector<ConfigField> correction_fields() {
       {.name = "integrator",
        .member = &C::integrator,
        .json = "integrator",
-       .help = "predictor-corrector | symplectic",
-       .check =
-           one_of({"predictor-corrector", "symplectic"}, "must be 'predictor-corrector' or 'symplectic'")},
+       .help = "predictor-corrector | symplectic | verlet (one rate evaluation per step, as DualSPHysics)",
+       .check = one_of({"predictor-corrector", "symplectic", "verlet"},
+                       "must be 'predictor-corrector', 'symplectic' or 'verlet'")},
       {.name = "cylinder_liquid",
        .member = &C::cylinder_liquid,
        .json = "cylinder_liquid",

@@ -54,6 +54,7 @@ struct Params {
   double cfl = 0.2;
   bool local_c = true;
   bool symplectic = false;
+  bool verlet = false;     ///< integrator "verlet" (verlet.cpp)
   bool adami = false;      ///< boundary "adami": wall pressures from the liquid each evaluation (walls.cpp)
   bool fourtakas = false;  ///< density diffusion minus its hydrostatic part (Fourtakas et al. 2019)
   Compaction compaction = Compaction::Portable;  ///< the float neighbour search's path (the CPU's best)
@@ -240,12 +241,43 @@ __attribute__((target("avx2"))) inline void collect_avx2(const std::array<const 
 }
 #endif
 
+#if defined(__x86_64__) && defined(__GNUC__)
+/// Adds the shares b[k][j] (rate slot k, lane j < count) to the float rate records of particles idx[j]: the
+/// 8 x 8 blocks of shares are transposed in registers (unpack, shuffle, permute) so that each neighbour takes
+/// one 8-float load, add and store instead of one per slot. Called only where the CPU has AVX2.
+__attribute__((target("avx2"))) inline void scatter_avx2(const float (*b)[kLanes], const std::uint32_t* idx,
+                                                         std::size_t count, float* rate) {
+  static_assert(kRate == 8 && kLanes % 8 == 0);
+  for (std::size_t j0 = 0; j0 < count; j0 += 8) {
+    __m256 r[8], t[8], c[8];
+    for (int k = 0; k < 8; ++k) r[k] = _mm256_loadu_ps(b[k] + j0);
+    for (int k = 0; k < 8; k += 2)
+      t[k] = _mm256_unpacklo_ps(r[k], r[k + 1]), t[k + 1] = _mm256_unpackhi_ps(r[k], r[k + 1]);
+    for (int k = 0; k < 8; k += 4) {
+      r[k] = _mm256_shuffle_ps(t[k], t[k + 2], 0x44), r[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], 0xEE);
+      r[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0x44);
+      r[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0xEE);
+    }
+    for (int k = 0; k < 4; ++k)
+      c[k] = _mm256_permute2f128_ps(r[k], r[k + 4], 0x20),
+      c[k + 4] = _mm256_permute2f128_ps(r[k], r[k + 4], 0x31);
+    const std::size_t m = count - j0 < 8 ? count - j0 : 8;
+    for (std::size_t j = 0; j < m; ++j) {
+      float* p = rate + std::size_t{idx[j0 + j]} * kRate;
+      _mm256_storeu_ps(p, _mm256_add_ps(_mm256_loadu_ps(p), c[j]));
+    }
+  }
+}
+#endif
+
 /// Hands the listed neighbours to the interaction "op", kLanes at a time, with r_ab converted to the op's
 /// type; each lane accumulates into its own sums in `acc` (a separate object from the read-only op, so loads
 /// from the op are hoisted). The list is padded to whole lane blocks with its first neighbour under a zero
 /// mask (finite values, no contribution). The order of the sums depends only on the particle order, never
-/// on the thread count.
-template <int D, bool Moving, class P, class Op, class Acc>
+/// on the thread count. With Scatter (the half stencil: each liquid pair visited once, from one side) the op
+/// also stores each lane's share of the neighbour b, and op.scatter adds a block's shares to the neighbours
+/// after the lane loop (a scalar loop: the lanes of a block hold distinct neighbours).
+template <int D, bool Moving, bool Scatter = false, class P, class Op, class Acc>
 [[gnu::always_inline]] inline void apply(NeighbourList<D, P>& nl, const Op& op, Acc& acc) {
   using T = typename op_real<Op>::type;
   const std::size_t n = nl.n;
@@ -266,15 +298,19 @@ template <int D, bool Moving, class P, class Op, class Acc>
       const bool in = k + j < n;
       const std::size_t i = k + j;
       const T d1 = D == 3 ? T(e1[i]) : T(0);
-      op.template lane<Moving>(acc, j, idx[i], in, Rab<D, T>{T(e0[i]), d1, T(e2[i])}, T(r2[i]));
+      if constexpr (Scatter)
+        op.template lane<Moving, true>(acc, j, idx[i], in, Rab<D, T>{T(e0[i]), d1, T(e2[i])}, T(r2[i]));
+      else
+        op.template lane<Moving>(acc, j, idx[i], in, Rab<D, T>{T(e0[i]), d1, T(e2[i])}, T(r2[i]));
     }
+    if constexpr (Scatter) op.scatter(acc, idx + k, n - k < kLanes ? n - k : kLanes);
   }
 }
 
 /// Visits the neighbours b inside the support from several contiguous index ranges [r[2i], r[2i+1]):
 /// collects them into one list (so the lane blocks stay full across short ranges), then applies the op.
 /// `how`: the compaction of float positions (collect_avx512 or collect_avx2 where the CPU has them).
-template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
+template <int D, bool Moving, std::size_t R, bool Scatter = false, class P, class Op, class Acc>
 [[gnu::always_inline]] inline void for_ranges(const std::array<const P*, D>& xb,
                                               const std::array<std::size_t, 2 * R>& r, std::size_t nranges,
                                               const std::array<P, D>& xa, P rc2, const Op& op, Acc& acc,
@@ -284,7 +320,7 @@ template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
   for (std::size_t i = 0; i < nranges; ++i) {
     const std::size_t b1 = r[2 * i + 1];
     for (std::size_t c0 = r[2 * i]; c0 < b1; c0 += List::kChunk) {
-      if (!nl.room()) apply<D, Moving>(nl, op, acc), nl.n = 0;
+      if (!nl.room()) apply<D, Moving, Scatter>(nl, op, acc), nl.n = 0;
       const std::size_t m = b1 - c0 < List::kChunk ? b1 - c0 : List::kChunk;
 #if defined(__x86_64__) && defined(__GNUC__)
       if constexpr (std::is_same_v<P, float>) {
@@ -302,7 +338,7 @@ template <int D, bool Moving, std::size_t R, class P, class Op, class Acc>
     }
   }
   (void)how;
-  if (nl.n > 0) apply<D, Moving>(nl, op, acc);
+  if (nl.n > 0) apply<D, Moving, Scatter>(nl, op, acc);
 }
 
 /// Visits b in [b0, b1) (one range, double positions).
@@ -416,21 +452,44 @@ struct RateOp {
   /// rho0 ((1 + rho0 b.r_ab / B)^(1/gamma) - 1) to first order (docs/solver.md section 8); 0 = Molteni &
   /// Colagrossi.
   std::array<T, D> hydro{};
+  /// The half stencil's target: the liquid's rate records (Fluid::rate or rate_d, in T) with the raw sums
+  /// (acceleration without body forces, XSPH without its factor, density rate), which the neighbours' own
+  /// visits add to in a fixed order (step.cpp).
+  T* rate = nullptr;
+  bool vector_scatter = false;  ///< float records on a CPU with AVX2: scatter_avx2
   struct Acc {
     T acc[D][kLanes] = {}, xs[D][kLanes] = {}, cont[kLanes] = {}, de[kLanes] = {}, mu[kLanes] = {};
+    T b[kRate][kLanes] = {};  ///< the last lane block's shares of b by rate slot (Scatter; unused slots 0)
   };
 
   /// Neighbour b read through the source arrays (any precision).
-  template <bool Moving>
+  template <bool Moving, bool Scatter = false>
   [[gnu::always_inline]] inline void lane(Acc& s, std::size_t j, std::size_t b, bool in, const Rab<D, T> dr,
                                           T r2) const {
     T vb[D];
     const std::size_t k = b * src.stride;
     for_dims<D>([&](auto d) { vb[d] = Moving ? src.v[d][k] : T(0); });
-    math<Moving>(s, j, in, dr, r2, vb, src.rho[k], src.p_rho2[k], T(src.cs[b * src.cs_stride]));
+    math<Moving, Scatter>(s, j, in, dr, r2, vb, src.rho[k], src.p_rho2[k], T(src.cs[b * src.cs_stride]));
   }
 
-  template <bool Moving>
+  /// Adds the shares of the first `count` lanes of the last block to their neighbours' rate records
+  /// (liquid-liquid pairs: both masses p.mass, so b's terms are a's with r_ab and v_ab reversed).
+  [[gnu::always_inline]] inline void scatter(const Acc& s, const std::uint32_t* idx,
+                                             std::size_t count) const {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if constexpr (std::is_same_v<T, float>) {
+      if (vector_scatter) return scatter_avx2(s.b, idx, count, rate);
+    }
+#endif
+    for (std::size_t j = 0; j < count; ++j) {
+      T* r = rate + std::size_t{idx[j]} * kRate;
+      for (std::size_t k = 0; k < 2 * D + 1; ++k) r[k] += s.b[k][j];
+    }
+  }
+
+  /// The pair terms of a and b; with Scatter (liquid b, same mass) also b's share, and the thermal energy
+  /// of both (it is symmetric).
+  template <bool Moving, bool Scatter = false>
   [[gnu::always_inline]] inline void math(Acc& s, std::size_t j, bool in, const Rab<D, T> dr, T r2,
                                           const T* vb, const T rb, const T p_rho2_b, const T csb) const {
     const T r = std::sqrt(r2);
@@ -462,7 +521,15 @@ struct RateOp {
     T drho = rhoa - rb;
     if constexpr (General && Moving) for_dims<D>([&](auto d) { drho -= hydro[d] * dr[d]; });
     s.cont[j] += mF * vr + (General && Moving ? diffuse * T(2) * drho * mF / rb : T(0));
-    s.de[j] += T(0.5) * mF * (pp + pi) * vr;
+    s.de[j] += (Scatter ? T(1) : T(0.5)) * mF * (pp + pi) * vr;
+    if constexpr (Scatter) {
+      using Slot = RateSlot<D>;
+      for_dims<D>([&](auto d) {
+        s.b[Slot::kAcc + d][j] = coef * dr[d] - lam * dv[d];
+        s.b[Slot::kXs + d][j] = xw * dv[d];
+      });
+      s.b[Slot::kDrho][j] = mF * vr - (General ? diffuse * T(2) * drho * mF / rhoa : T(0));
+    }
     const T amu = in ? std::abs(muab) : T(0);
     s.mu[j] = s.mu[j] > amu ? s.mu[j] : amu;
   }

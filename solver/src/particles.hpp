@@ -24,41 +24,59 @@ inline constexpr std::size_t kRecRho = 0, kRecPRho2 = 1, kRecCs = 2, kRecV = 4;
 template <int D>
 using Vec = std::array<double, D>;
 
+/// The rates of a liquid particle from one evaluation, one record of kRate values: acceleration (D), density
+/// rate, XSPH correction (D; positions move with v + xs). The pair loop adds every pair's share to both
+/// particles' records, so a neighbour's share lands in one cache line.
+inline constexpr std::size_t kRate = 8;
+template <int D>
+struct RateSlot {
+  static constexpr std::size_t kAcc = 0, kDrho = D, kXs = D + 1;
+};
+
 /// Liquid particles. x_n/v_n/rho_n hold the state at the start of the step (both integrators need it);
-/// a, drho and xs (the XSPH correction: positions move with v + xs; single precision, 1e-7 of a small
-/// term) are the rates of the last evaluation;
+/// the rates of the last evaluation are in `rate` (single precision: float like the pair arithmetic, 1e-7
+/// relative) or `rate_d` (precision double), kRate values per particle (RateSlot), with drho also in double;
 /// p_rho2 = P/rho^2 (per evaluation, from the equation of state); xf (relative to Grid::centre) and rec (rho,
 /// p_rho2, the sound speed of the viscosity, v) are the single-precision mirrors of the pair loop.
 template <int D>
 struct Fluid {
   std::size_t n = 0;
-  std::array<std::vector<double>, D> x, v, x_n, v_n, a, xi;  // xi: initial positions (optional)
+  std::array<std::vector<double>, D> x, v, x_n, v_n, xi;  // xi: initial positions (optional)
   std::vector<double> rho, rho_n, drho, p_rho2;
-  std::array<std::vector<float>, D> xs, xf;
-  std::vector<float> rec;  ///< kRecF floats per particle
+  std::array<std::vector<float>, D> xf;
+  std::vector<float> rec;      ///< kRecF floats per particle
+  std::vector<float> rate;     ///< kRate floats per particle (single precision), else empty
+  std::vector<double> rate_d;  ///< kRate doubles per particle (double precision), else empty
   std::vector<std::uint32_t> id;
-  void resize(std::size_t count, bool track) {
+  void resize(std::size_t count, bool track, bool single) {
     n = count;
     const std::size_t np = count + kLanes;
     for (int d = 0; d < D; ++d) {
       x[d].assign(np, kFar);
-      for (auto* w : {&v[d], &x_n[d], &v_n[d], &a[d]}) w->assign(np, 0.0);
-      xs[d].assign(np, 0.0f);
+      for (auto* w : {&v[d], &x_n[d], &v_n[d]}) w->assign(np, 0.0);
       xi[d].assign(track ? np : 0, 0.0);
       xf[d].assign(np, 1.0e10f);
     }
     for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) w->assign(np, 1.0);
     rec.assign(np * kRecF, 1.0f);
+    rate.assign(single ? np * kRate : 0, 0.0f);
+    rate_d.assign(single ? 0 : np * kRate, 0.0);
     id.assign(np, 0);
   }
+  /// Rate slot k of particle i (RateSlot), in double.
+  double rate_at(std::size_t i, std::size_t k) const {
+    return rate.empty() ? rate_d[i * kRate + k] : static_cast<double>(rate[i * kRate + k]);
+  }
+  double accel(int d, std::size_t i) const { return rate_at(i, RateSlot<D>::kAcc + d); }
+  double xsph(int d, std::size_t i) const { return rate_at(i, RateSlot<D>::kXs + d); }
   std::size_t bytes() const {
     std::size_t b = id.capacity() * sizeof(std::uint32_t);
     for (int d = 0; d < D; ++d) {
-      for (auto* w : {&x[d], &v[d], &x_n[d], &v_n[d], &a[d], &xi[d]}) b += w->capacity() * sizeof(double);
-      b += (xf[d].capacity() + xs[d].capacity()) * sizeof(float);
+      for (auto* w : {&x[d], &v[d], &x_n[d], &v_n[d], &xi[d]}) b += w->capacity() * sizeof(double);
+      b += xf[d].capacity() * sizeof(float);
     }
     for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) b += w->capacity() * sizeof(double);
-    b += rec.capacity() * sizeof(float);
+    b += (rec.capacity() + rate.capacity()) * sizeof(float) + rate_d.capacity() * sizeof(double);
     return b;
   }
 };

@@ -40,6 +40,7 @@ Params make_params(const SimulationConfig& c, const TankModel& m) {
   p.cfl = c.cfl;
   p.local_c = c.viscosity_sound_speed == "local";
   p.symplectic = c.integrator == "symplectic";
+  p.verlet = c.integrator == "verlet";
   p.shepard_every = c.shepard_every;
   p.compaction = best_compaction();
   return p;
@@ -79,7 +80,7 @@ void Sim<D>::place() {
   std::size_t nf = 0, nb = 0;
   place_particles<D>(
       cfg, model, [&](const Vec<D>&) { ++nf; }, [&](const Vec<D>&, std::uint8_t) { ++nb; });
-  f.resize(nf, cfg.track_displacement);
+  f.resize(nf, cfg.track_displacement, cfg.precision == "single");
   bd.resize(nb);
   // Hydrostatic density: Tait inverted at P = rho0 g (depth - z) (docs/solver.md section 1); with an initial
   // tilt the depth is the local surface height of the column.
@@ -199,10 +200,11 @@ void Sim<D>::sort_fluid(bool mid_step) {
     permute(f.x[d], kFar);
     permute(f.v[d], 0.0);
     if (cfg.track_displacement) permute(f.xi[d], 0.0);
-    if (mid_step) permute(f.x_n[d], 0.0), permute(f.v_n[d], 0.0);
+    if (mid_step) permute(f.x_n[d], 0.0);
+    if (mid_step || p.verlet) permute(f.v_n[d], 0.0);  // Verlet: v at n - 1
   }
   permute(f.rho, 1.0);
-  if (mid_step) permute(f.rho_n, 1.0);
+  if (mid_step || p.verlet) permute(f.rho_n, 1.0);
   permute(f.id, 0.0);
   grid.disp_n = mid_step ? grid.disp : 0.0;
   grid.disp = grid.disp_n;

@@ -61,6 +61,23 @@ template <int D, bool Moving, class P, class Op, class Acc>
   for_ranges<D, Moving, Grid<D>::kRows>(xb, rg, Grid<D>::kRows, xa, rc2, op, acc, how);
 }
 
+/// The half stencil of liquid particle a of a cell with neighbour rows `rows`: the rows after the cell's own
+/// (all of higher linear index) and, in its own row, the particles after a, so that each liquid pair is
+/// visited once, from its lower-indexed particle; the op adds b's share to b (RateOp::scatter).
+template <int D, class P, class Op, class Acc>
+[[gnu::always_inline]] inline void gather_forward(const Grid<D>& grid, const Rows<D>& rows, std::size_t a,
+                                                  const std::array<const P*, D>& xb,
+                                                  const std::array<P, D>& xa, P rc2, const Op& op, Acc& acc,
+                                                  Compaction how) {
+  constexpr int kOwn = Grid<D>::kRows / 2;  // the row of the cell itself
+  constexpr std::size_t kFwd = Grid<D>::kRows - kOwn;
+  std::array<std::size_t, 2 * kFwd> rg;
+  rg[0] = a + 1, rg[1] = grid.fstart[rows[2 * kOwn + 1] + 1];
+  for (int r = kOwn + 1; r < Grid<D>::kRows; ++r)
+    rg[2 * (r - kOwn)] = grid.fstart[rows[2 * r]], rg[2 * (r - kOwn) + 1] = grid.fstart[rows[2 * r + 1] + 1];
+  for_ranges<D, true, kFwd, true>(xb, rg, kFwd, xa, rc2, op, acc, how);
+}
+
 // The pair loops (rate_cells, wall_cells) are compiled for AVX-512 and AVX2 besides the portable baseline and
 // the best the CPU supports is chosen at load time (GCC function multi-versioning), unless the whole build
 // targets the build machine (SLOSH_NATIVE). All variants sum in the same order; they may differ in the last
@@ -71,6 +88,10 @@ template <int D, bool Moving, class P, class Op, class Acc>
 #define SLOSH_CLONES
 #endif
 
+/// A corrective Verlet step every 10 steps (verlet.cpp). DualSPHysics' default is 40; at 40 the resonant
+/// pulse on the accurate formulation (3D box, dx 0.2 m) went unstable at t = 5.5 s (the centred two-step
+/// update amplifies the dissipative terms, density diffusion and viscosity, between corrective steps).
+inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 
 Params make_params(const SimulationConfig& c, const TankModel& m);
@@ -100,6 +121,8 @@ class Sim {
   /// One time step of length h (the caller shortens it only to land on the run's end); ag_n and ag_half are
   /// the ground accelerations at t and t + h/2, m/s^2.
   void advance(double h, double ag_n, double ag_half);
+  /// The Verlet step (verlet.cpp): one evaluation at t, ground acceleration ag there.
+  void advance_verlet(double h, double ag);
   /// Counting sort of the liquid by cell; `mid_step` also permutes the start-of-step copies.
   void sort_fluid(bool mid_step);
   /// Re-sort if any particle may have moved more than skin/2 since the last sort.

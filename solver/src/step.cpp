@@ -1,6 +1,7 @@
 // Rate evaluation (the pair loop over cells), the Shepard filter and the two time integrators.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "sph.hpp"
@@ -24,7 +25,19 @@ template <int D, KernelKind K, class T, bool General, bool Moving>
   return op;
 }
 
-/// Rates of the liquid and boundary particles of cells [lo, hi): the solver's hot loop (docs/solver.md 1, 5).
+/// The liquid's rate records in the pair arithmetic T (Fluid::rate or rate_d).
+template <class T, int D>
+T* rates_of(Fluid<D>& f) {
+  if constexpr (std::is_same_v<T, float>)
+    return f.rate.data();
+  else
+    return f.rate_d.data();
+}
+
+/// Pair sums of the liquid and boundary particles of cells [lo, hi): the solver's hot loop (docs/solver.md 1,
+/// 5). Liquid pairs follow the half stencil (gather_forward): each pair's share of its later particle is
+/// added to that particle's rate record, which the caller zeroed and finish_rates completes. The cells
+/// [lo, hi) are one z-slab of kReach layers: the shares land in it and the next one.
 template <int D, KernelKind K, class T, bool General>
 SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::size_t hi) {
   const Params& p = sim.p;
@@ -42,6 +55,8 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     const auto b = p.body_force<D>(ag);
     for (int d = 0; d < D; ++d) hydro[d] = T(b[d] * k);
   }
+  T* const rates = rates_of<T>(f);
+  using Slot = RateSlot<D>;
   EvalStats st;
   Rows<D> rows{};
   for (std::size_t c = lo; c < hi; ++c) {
@@ -52,35 +67,24 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
     for (std::size_t a = a0; a < a1; ++a) {
       std::array<T, D> xa;
       auto op = op_at<D, K, T, General, true>(pc, sim.ker, fs, fs, a, f.p_rho2[a], xa);
-      op.diffuse = T(p.delta_hc0), op.hydro = hydro;
+      op.diffuse = T(p.delta_hc0), op.hydro = hydro, op.rate = rates;
+      op.vector_scatter = how != Compaction::Portable;
       typename RateOp<D, K, T, General>::Acc s{};
-      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, how);
+      gather_forward<D>(grid, rows, a, fs.x, xa, rc2, op, s, how);
       const double from_liquid_x = adami ? lane_sum(s.acc[0]) : 0.0;
       op.src = bs, op.p = pc_wall;
       gather<D, false>(grid, rows, grid.bstart, bs.x, xa, rc2, op, s, how);
       // Adami walls: the force on the walls along x is minus the liquid's acceleration from its wall pairs
       // (the same pair term, summed on this side), so the boundary loop below needs only the roof.
       if (adami) st.wall_fx -= p.mass * (lane_sum(s.acc[0]) - from_liquid_x);
-      // Body forces in the tank frame: gravity and f_frame = -a_g along x (docs/solver.md, Excitation).
-      double amag = 0.0, umag = 0.0, check = 0.0;
+      T* r = rates + a * kRate;
       for (int d = 0; d < D; ++d) {
-        double acc = lane_sum(s.acc[d]);
-        if (d == 0) acc -= ag;
-        if (d == D - 1) acc -= p.g;
-        f.a[d][a] = acc;
-        const float xs = static_cast<float>(p.xsph * lane_sum(s.xs[d]));
-        f.xs[d][a] = xs;
-        const double u = f.v[d][a] + static_cast<double>(xs);  // the position rate
-        amag += acc * acc;
-        umag += u * u;
-        check += acc;
+        r[Slot::kAcc + d] += T(lane_sum(s.acc[d]));
+        r[Slot::kXs + d] += T(lane_sum(s.xs[d]));
       }
-      f.drho[a] = lane_sum(s.cont);
+      r[Slot::kDrho] += T(lane_sum(s.cont));
       st.de += p.mass * lane_sum(s.de);
       for (std::size_t j = 0; j < kLanes; ++j) st.max_mu = std::max(st.max_mu, double(s.mu[j]));
-      st.max_acc = std::max(st.max_acc, std::sqrt(amag));
-      st.max_u = std::max(st.max_u, std::sqrt(umag));
-      if (!std::isfinite(check + f.drho[a])) ++st.nonfinite;
     }
     // Boundary particles: the continuity equation from liquid neighbours (boundaries are at rest), and the
     // force of the liquid on them, m_a times the pair terms with the liquid-wall constants: the reaction to
@@ -104,20 +108,72 @@ SLOSH_CLONES EvalStats rate_cells(Sim<D>& sim, double ag, std::size_t lo, std::s
   return st;
 }
 
+/// The liquid's rates of [lo, hi) from their pair sums: body forces in the tank frame (gravity and f_frame =
+/// -a_g along x, docs/solver.md, Excitation), the XSPH factor, the density rate in double; the stats of the
+/// time step.
+template <int D, class T>
+EvalStats finish_rates(Sim<D>& sim, T* rates, double ag, std::size_t lo, std::size_t hi) {
+  using Slot = RateSlot<D>;
+  Fluid<D>& f = sim.f;
+  const double xsph = sim.p.xsph;
+  EvalStats st;
+  for (std::size_t a = lo; a < hi; ++a) {
+    T* r = rates + a * kRate;
+    f.drho[a] = static_cast<double>(r[Slot::kDrho]);
+    double amag = 0.0, umag = 0.0, check = f.drho[a];
+    for (int d = 0; d < D; ++d) {
+      double acc = static_cast<double>(r[Slot::kAcc + d]);
+      if (d == 0) acc -= ag;
+      if (d == D - 1) acc -= sim.p.g;
+      r[Slot::kAcc + d] = T(acc);
+      const T xs = T(xsph * static_cast<double>(r[Slot::kXs + d]));
+      r[Slot::kXs + d] = xs;
+      const double u = f.v[d][a] + static_cast<double>(xs);  // the position rate
+      amag += acc * acc;
+      umag += u * u;
+      check += acc;
+    }
+    st.max_acc = std::max(st.max_acc, std::sqrt(amag));
+    st.max_u = std::max(st.max_u, std::sqrt(umag));
+    if (!std::isfinite(check)) ++st.nonfinite;
+  }
+  return st;
+}
+
 }  // namespace
 
 template <int D>
 template <KernelKind K>
 EvalStats Sim<D>::evaluate_k(double ag) {
-  const std::size_t nblk = (grid.ncells + kCellGrain - 1) / kCellGrain;
-  blocks.assign(nblk, EvalStats{});
+  // The half stencil adds shares to particles up to kReach layers above a slab of kSlab = kReach layers:
+  // slabs of one parity write disjoint particles, so even slabs run in parallel, then odd ones, each in
+  // cell order; the order of every sum depends only on the particles, never on the thread count.
+  constexpr std::size_t kSlab = Grid<D>::kReach;
+  const std::size_t layer = grid.ncells / static_cast<std::size_t>(grid.n[D - 1]);
+  const std::size_t nslab = (static_cast<std::size_t>(grid.n[D - 1]) + kSlab - 1) / kSlab;
+  const std::size_t nfin = (f.n + 8191) / 8192;
+  blocks.assign(nslab + nfin, EvalStats{});
   const bool single = cfg.precision == "single";
+  parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
+    if (single)
+      std::fill(f.rate.begin() + lo * kRate, f.rate.begin() + hi * kRate, 0.0f);
+    else
+      std::fill(f.rate_d.begin() + lo * kRate, f.rate_d.begin() + hi * kRate, 0.0);
+  });
   // The float loop without the laminar and diffusion terms where they are off; double keeps one version.
   const bool general = p.nu4 != 0.0 || p.delta_hc0 != 0.0;
-  parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
-    blocks[lo / kCellGrain] = !single   ? rate_cells<D, K, double, true>(*this, ag, lo, hi)
-                              : general ? rate_cells<D, K, float, true>(*this, ag, lo, hi)
-                                        : rate_cells<D, K, float, false>(*this, ag, lo, hi);
+  for (std::size_t parity = 0; parity < 2; ++parity) {
+    parallel_for((nslab + 1 - parity) / 2, 1, [&](std::size_t i, std::size_t) {
+      const std::size_t k = 2 * i + parity, lo = k * kSlab * layer;
+      const std::size_t hi = std::min(lo + kSlab * layer, grid.ncells);
+      blocks[k] = !single   ? rate_cells<D, K, double, true>(*this, ag, lo, hi)
+                  : general ? rate_cells<D, K, float, true>(*this, ag, lo, hi)
+                            : rate_cells<D, K, float, false>(*this, ag, lo, hi);
+    });
+  }
+  parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
+    blocks[nslab + lo / 8192] = single ? finish_rates(*this, f.rate.data(), ag, lo, hi)
+                                       : finish_rates(*this, f.rate_d.data(), ag, lo, hi);
   });
   EvalStats all;
   for (const auto& b : blocks) {
@@ -183,19 +239,23 @@ template <int D>
 void Sim<D>::update(double hdt, double max_u, bool rates_at_start) {
   // phi = phi0 + hdt * rate (both predictor-corrector stages and the symplectic half step). The position
   // rate is v + xs with v of the evaluation: the start-of-step v_n (rates_at_start) or the current v.
-  parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
-    for (int d = 0; d < D; ++d) {
-      const double *x_n = f.x_n[d].data(), *v_n = f.v_n[d].data(), *a = f.a[d].data();
-      const double* ve = rates_at_start ? v_n : f.v[d].data();
-      const float* xs = f.xs[d].data();
-      double *x = f.x[d].data(), *v = f.v[d].data();
-      for (std::size_t i = lo; i < hi; ++i) {
-        x[i] = x_n[i] + hdt * (ve[i] + static_cast<double>(xs[i]));
-        v[i] = v_n[i] + hdt * a[i];
+  using Slot = RateSlot<D>;
+  auto body = [&](const auto* rate) {
+    parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
+      for (int d = 0; d < D; ++d) {
+        const double *x_n = f.x_n[d].data(), *v_n = f.v_n[d].data();
+        const double* ve = rates_at_start ? v_n : f.v[d].data();
+        double *x = f.x[d].data(), *v = f.v[d].data();
+        for (std::size_t i = lo; i < hi; ++i) {
+          const auto* r = rate + i * kRate;
+          x[i] = x_n[i] + hdt * (ve[i] + static_cast<double>(r[Slot::kXs + d]));
+          v[i] = v_n[i] + hdt * static_cast<double>(r[Slot::kAcc + d]);
+        }
       }
-    }
-    for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho_n[i] + hdt * f.drho[i];
-  });
+      for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho_n[i] + hdt * f.drho[i];
+    });
+  };
+  f.rate.empty() ? body(f.rate_d.data()) : body(f.rate.data());
   // Boundary density clamped at rho >= rho0 after each update (SPHysics, DualSPHysics).
   for (std::size_t i = 0; i < bd.n; ++i) bd.rho[i] = std::max(p.rho0, bd.rho_n[i] + hdt * bd.drho[i]);
   grid.disp = grid.disp_n + hdt * max_u;
@@ -221,6 +281,7 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
   // phi^{n+1} = 2 phi^{n+1/2} - phi^n = phi^n + dt rate^{n+1/2}.
   // Symplectic (Leimkuhler; as DualSPHysics): same half step, then v^{n+1} = v^n + dt a^{n+1/2},
   // x^{n+1} = x^{n+1/2} + dt/2 (v^{n+1} + XSPH^{n+1/2}), rho^{n+1} = rho^n (2 - eps)/(2 + eps).
+  if (p.verlet) return advance_verlet(h, ag_n);
   begin_step();
   equation_of_state();
   const EvalStats s1 = evaluate(ag_n);
@@ -235,8 +296,8 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
     parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
       for (std::size_t i = lo; i < hi; ++i) {
         for (int d = 0; d < D; ++d) {
-          const double xs = static_cast<double>(f.xs[d][i]);
-          const double vn = f.v_n[d][i] + h * f.a[d][i];
+          const double xs = f.xsph(d, i);
+          const double vn = f.v_n[d][i] + h * f.accel(d, i);
           f.x[d][i] += 0.5 * h * (vn + xs);
           f.v[d][i] = vn;
         }

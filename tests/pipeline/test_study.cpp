@@ -88,7 +88,8 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
   // The built-in presets on it: quick-accurate and paper-accurate, the paper preset keeps the paper's terms.
   s = parse_study_text(kMinimal, "s.toml", {.preset = "quick-accurate"});
   CHECK(s.solver.config.boundary == "adami");
-  CHECK(s.solver.config.dx == 0.2);
+  CHECK(s.solver.config.dx == 0.15);  // L/dx = 20 in the 3 m box
+  CHECK(s.solver.config.integrator == "verlet");
   s = parse_study_text(kMinimal, "s.toml", {.preset = "paper-accurate"});
   CHECK(s.solver.config.boundary == "adami");
   CHECK(s.solver.config.alpha == 0.01);

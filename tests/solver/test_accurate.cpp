@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 #include "slosh/solver/config_fields.hpp"
@@ -28,9 +29,9 @@ TEST_CASE("accurate: the named formulation sets its fields, except those given e
   CHECK(c.xsph == 0.0);
   CHECK(c.shepard_every == 0);
   CHECK(c.coefsound == 15.0);
-  CHECK(c.coefh == 0.92);          // the paper's h = 1.59 dx in 3D
-  CHECK(c.boundary_layers == 3);   // ceil(2h/dx - 1/2): the layers liquid on the wall surface reaches
-  CHECK(c.wall_impedance == 4.0);  // on the approach of liquid closer than dx to a wall particle
+  CHECK(c.coefh == 0.92);           // the paper's h = 1.59 dx in 3D
+  CHECK(c.boundary_layers == 3);    // ceil(2h/dx - 1/2): the layers liquid on the wall surface reaches
+  CHECK(c.wall_impedance == 16.0);  // on the approach of liquid closer than dx to a wall particle
   CHECK(std::none_of(applied.begin(), applied.end(), [](const auto& s) { return s.field == "alpha"; }));
   c.validate();
   SimulationConfig d;
@@ -55,6 +56,8 @@ namespace {
 /// liquid closer than dx, weighted (1 - r^2/dx^2) W / sum W: the two parts of the pressure before the clamp.
 struct AdamiParts {
   double extrapolated = 0, acoustic = 0;
+  /// The acoustic term with |u_n| and g_wf = 1 for every particle closer than dx: the scale of its rounding.
+  double acoustic_scale = 0;
 };
 double side(double v, double lo, double hi) { return v > hi ? 1.0 : (v < lo ? -1.0 : 0.0); }
 AdamiParts adami_brute(const detail::Sim<2>& s, std::size_t k, double ag) {
@@ -62,7 +65,7 @@ AdamiParts adami_brute(const detail::Sim<2>& s, std::size_t k, double ag) {
   const double n[D] = {side(s.bd.x[0][k], -s.model.half_x, s.model.half_x),
                        side(s.bd.x[1][k], 0.0, s.model.height)};
   const double nn = std::hypot(n[0], n[1]);
-  double w = 0, pw = 0, un = 0;
+  double w = 0, pw = 0, un = 0, un_abs = 0;
   for (std::size_t b = 0; b < s.f.n; ++b) {
     double r2 = 0, bdr = 0;
     for (int d = 0; d < D; ++d) {
@@ -76,9 +79,10 @@ AdamiParts adami_brute(const detail::Sim<2>& s, std::size_t k, double ag) {
     pw += W * (s.f.p_rho2[b] * rho * rho + rho * bdr);
     const double g = std::max(1.0 - r2 / (s.p.dx * s.p.dx), 0.0);
     un += g * W * (n[0] * s.f.v[0][b] + n[1] * s.f.v[1][b]) / nn;
+    un_abs += (g > 0 ? W : 0.0) * std::abs(n[0] * s.f.v[0][b] + n[1] * s.f.v[1][b]) / nn;
   }
   if (w == 0) return {};
-  return {pw / w, s.p.wall_z * std::max(un / w, 0.0)};
+  return {pw / w, s.p.wall_z * std::max(un / w, 0.0), s.p.wall_z * un_abs / w};
 }
 
 /// The 2D test tank (0.6 m wide, 0.3 m of liquid at dx 0.02 m) on the accurate formulation.
@@ -100,12 +104,16 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
   SimulationConfig c = accurate_tank_2d("single");
   c.initial_tilt = 0.04;  // not at rest: the sums are not symmetric
   // The cell gather equals the brute-force sum: to double round-off, and in single precision (the pair
-  // loop's float mirrors) to a worst-case float accumulation, n eps = 30 neighbours x 6e-8 < 2e-6 of rho g D.
+  // loop's float mirrors) to a worst-case float accumulation, n eps = 30 neighbours x 6e-8 < 2e-6 of rho g D,
+  // plus, in the acoustic term, the rounding of g = 1 - r^2/dx^2 from the float positions (relative to the
+  // grid centre, |x| <= 0.3 m): |d r^2| <= 2 r |d r| <= 2 dx x 2 x 2^-24 x 0.3 m, so |d g| <= 3.6e-6, against
+  // the term's scale with g = 1 and |u_n| (AdamiParts::acoustic_scale): 1e-5.
   // The liquid displaced by up to 0.35 dx off its lattice (some of it closer to a wall particle than dx) in a
   // swirl of 0.1 m/s, v = 0.1 (sin(k z), -sin(k x)) with k = 10/m: it approaches some wall particles and
   // leaves others.
   std::size_t wet = 0, bottom = 0;
-  for (const auto& [precision, bound] : {std::pair{"double", 1e-9}, std::pair{"single", 2e-6}}) {
+  for (const auto& [precision, eps_sum, eps_acoustic] :
+       {std::tuple{"double", 1e-9, 1e-9}, std::tuple{"single", 2e-6, 1e-5}}) {
     c.precision = precision;
     detail::Sim<2> s(c);
     for (std::size_t a = 0; a < s.f.n; ++a) {
@@ -120,20 +128,21 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
     s.wall_state(ag);
     double worst = 0;
     wet = 0;
-    // beta rho0 c0 with beta = 4 and c0 = 15 sqrt(g D) (docs/solver.md section 8)
-    CHECK(s.p.wall_z == doctest::Approx(4 * 1000.0 * 15.0 * std::sqrt(9.81 * c.fill)).epsilon(1e-12));
+    // beta rho0 c0 with beta = 16 and c0 = 15 sqrt(g D) (docs/solver.md section 8)
+    CHECK(s.p.wall_z == doctest::Approx(16 * 1000.0 * 15.0 * std::sqrt(9.81 * c.fill)).epsilon(1e-12));
     std::size_t approached = 0;
     for (std::size_t k = 0; k < s.bd.n; ++k) {
-      const auto [extrapolated, acoustic] = adami_brute(s, k, ag);
+      const auto [extrapolated, acoustic, acoustic_scale] = adami_brute(s, k, ag);
       const double P = s.pressure(s.bd.rho[k]), ref = std::max(extrapolated + acoustic, 0.0);
-      worst = std::max(worst, std::abs(P - ref) / (s.p.rho0 * s.p.g * c.fill));
+      const double bound = eps_sum * s.p.rho0 * s.p.g * c.fill + eps_acoustic * acoustic_scale;
+      worst = std::max(worst, std::abs(P - ref) / bound);
       wet += ref > 0 ? 1 : 0;
       approached += acoustic > 0.01 * s.p.rho0 * s.p.g * c.fill ? 1 : 0;  // the term is exercised
     }
     CAPTURE(approached);
     CHECK(approached > 10);
     CAPTURE(precision);
-    CHECK(worst < bound);
+    CHECK(worst < 1.0);  // the error over its bound
   }
   double worst_rest = 0;
   // At rest (no tilt, ag = 0) the bottom's first layer, dx/2 below the liquid, carries the hydrostatic

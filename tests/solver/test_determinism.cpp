@@ -55,9 +55,11 @@ TEST_CASE("determinism: 1 and 2 threads give identical probes (2D box and 3D cyl
   }
 }
 
-TEST_CASE("determinism: an interrupted run resumed from its checkpoint equals the uninterrupted run") {
-  auto full = tiny(2, "full");
-  auto part = tiny(2, "part");
+namespace {
+void check_resume(const std::string& integrator) {
+  auto full = tiny(2, "full-" + integrator);
+  auto part = tiny(2, "part-" + integrator);
+  full.integrator = part.integrator = integrator;
   const auto sf = run_simulation(full);
   // Interrupt part way (the cancel flag is honoured between steps: checkpoint, status Interrupted).
   std::atomic<bool> cancel{false};
@@ -84,6 +86,27 @@ TEST_CASE("determinism: an interrupted run resumed from its checkpoint equals th
   CHECK_THROWS_WITH_AS(run_simulation(other), doctest::Contains("different physics"), slosh::InputError);
   std::filesystem::remove_all(full.out_dir);
   std::filesystem::remove_all(part.out_dir);
+}
+}  // namespace
+
+TEST_CASE("determinism: an interrupted run resumed from its checkpoint equals the uninterrupted run") {
+  check_resume("predictor-corrector");
+}
+
+TEST_CASE(
+    "determinism: the Verlet integrator resumes from its checkpoint (with its state at n - 1) exactly") {
+  check_resume("verlet");
+}
+
+TEST_CASE("determinism: the Verlet integrator gives identical probes for 1 and 2 threads (2D box)") {
+  auto c1 = tiny(2, "verlet-t1"), c2 = tiny(2, "verlet-t2");
+  c1.integrator = c2.integrator = "verlet";
+  c1.threads = 1, c2.threads = 2;
+  const auto s1 = run_simulation(c1), s2 = run_simulation(c2);
+  CHECK(s1.steps > 2 * 40);  // past two corrective steps
+  CHECK(slosh::test::file_bytes(s1.probes_csv) == slosh::test::file_bytes(s2.probes_csv));
+  std::filesystem::remove_all(c1.out_dir);
+  std::filesystem::remove_all(c2.out_dir);
 }
 
 TEST_CASE(

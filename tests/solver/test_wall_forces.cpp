@@ -30,9 +30,9 @@ void check_reaction(SimulationConfig c) {
   const auto st = s.evaluate(ag);
   double momentum_x = 0, momentum_z = 0, scale = 0;
   for (std::size_t a = 0; a < s.f.n; ++a) {
-    momentum_x += s.p.mass * s.f.a[0][a];
-    momentum_z += s.p.mass * s.f.a[D - 1][a];
-    scale += s.p.mass * std::abs(s.f.a[D - 1][a] + s.p.g);
+    momentum_x += s.p.mass * s.f.accel(0, a);
+    momentum_z += s.p.mass * s.f.accel(D - 1, a);
+    scale += s.p.mass * std::abs(s.f.accel(D - 1, a) + s.p.g);
   }
   const double M = s.p.mass * static_cast<double>(s.f.n);
   // Body forces per unit mass in the tank frame: -a_g along x, -g along z.

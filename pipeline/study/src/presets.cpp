@@ -73,12 +73,20 @@ std::vector<Preset> builtin_presets() {
   const auto named = [&](const char* n) {
     return *std::find_if(v.begin(), v.end(), [&](auto& p) { return p.name == n; });
   };
-  v.push_back(on_accurate(
+  Preset qa = on_accurate(
       named("quick"), "quick-accurate",
-      "the quick preset's resolution, window and outputs on the accurate formulation (docs/solver.md section "
-      "8: Adami walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 sqrt(gD)); a resonant pulse "
-      "in the 3 m box at this dx (L/dx = 15): first-mode period +1.6 %, damping 1.4 % of critical, where the "
-      "quick preset's terms give -15 % and 8 %"));
+      "the quick preset's window and outputs on the accurate formulation (docs/solver.md section 8: Adami "
+      "walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 sqrt(gD)) at dx = 0.15 m (L/dx = 20) "
+      "with the one-evaluation Verlet step; a resonant pulse in the 3 m box at dx 0.2 m: first-mode period "
+      "+1.65 % and damping 1.4 % of critical with either integrator, where the quick preset's terms give -15 "
+      "% "
+      "and 8 %");
+  for (auto& [key, value] : qa.settings) {
+    if (key == "solver.dx") value = "0.15";
+    if (key == "periods.free_decay_amplitude") value = "0.3";  // 2 dx: whole lattice layers
+  }
+  qa.settings.push_back({"solver.integrator", "\"verlet\""});
+  v.push_back(std::move(qa));
   v.push_back(
       on_accurate(named("paper"), "paper-accurate",
                   "the paper's resolution (dx = 0.05 m) and whole records on the accurate formulation "

@@ -35,6 +35,7 @@ struct PulseSpec {
   double a0_g = 0.02;
   double decay_periods = 5.0;  ///< free decay after the pulse, linear periods
   bool whole_budget = false;   ///< SimRequest::whole_budget
+  std::string integrator = solver::SimulationConfig{}.integrator;  ///< of the accurate formulation's runs
 };
 
 /// The pulse: a0 sin(2 pi t / T1) for two linear periods from rest, then none.
@@ -42,6 +43,7 @@ solver::SimulationConfig pulse_config(const PulseSpec& s, double dx, const std::
   auto cfg = sph::config(s.tank, s.fill, s.dim, dx, 1.0);
   cfg.formulation = formulation;
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
+  if (formulation == "accurate") cfg.integrator = s.integrator;
   const double T1 = sph::linear_period(cfg);
   cfg.excitation = solver::Excitation::harmonic(s.a0_g * kGravity, 1.0 / T1);
   cfg.excitation.cycles = 2.0;
@@ -52,7 +54,9 @@ solver::SimulationConfig pulse_config(const PulseSpec& s, double dx, const std::
 }
 
 std::string pulse_id(const solver::SimulationConfig& c) {
-  return fmt::format("{}-pulse-{}-dx{}", sph::geometry_name(c), c.formulation, id_number(c.dx));
+  const bool other = c.integrator != solver::SimulationConfig{}.integrator;
+  return fmt::format("{}-pulse-{}{}-dx{}", sph::geometry_name(c), c.formulation,
+                     other ? "-" + c.integrator : "", id_number(c.dx));
 }
 
 struct PulseResult {
@@ -161,7 +165,9 @@ Case pulse_case(const PulseSpec& s) {
   Case c;
   c.id = s.id;
   c.group = "sph";
-  c.title = fmt::format("Resonant pulse: first-mode period and damping, accurate formulation{}, {}D {}",
+  const bool other = s.integrator != solver::SimulationConfig{}.integrator;
+  c.title = fmt::format("Resonant pulse: first-mode period and damping, accurate formulation{}{}, {}D {}",
+                        other ? " with the " + s.integrator + " integrator" : "",
                         s.res.size() >= 3 ? " (convergence)" : "", s.dim, s.tank);
   json dx = json::array();
   for (const auto& r : s.res) {
@@ -173,8 +179,9 @@ Case pulse_case(const PulseSpec& s) {
     const auto cfg = pulse_config(s, d, "paper");
     c.sims.push_back({pulse_id(cfg), cfg, s.whole_budget});
   }
-  c.settings = {{"tank", s.tank}, {"fill_m", s.fill},         {"dim", s.dim},
-                {"dx_m", dx},     {"paper_dx_m", s.paper_dx}, {"a0_g", s.a0_g}};
+  c.settings = {
+      {"tank", s.tank}, {"fill_m", s.fill},          {"dim", s.dim}, {"dx_m", dx}, {"paper_dx_m", s.paper_dx},
+      {"a0_g", s.a0_g}, {"integrator", s.integrator}};
   c.run = [s](const CaseEnv& env) { return run_pulse(env, s); };
   return c;
 }
@@ -201,6 +208,15 @@ std::vector<Case> sph_pulse_cases(Level level) {
     if (!quick) s.res.push_back({0.1, 0.015, 0.015}), s.paper_dx = {0.2};
     s.whole_budget = !quick;  // quick: one core each, beside the other simulations (see sph.box3d.decay-h)
     cs.push_back(pulse_case(s));
+  }
+  // The one-evaluation Verlet step (docs/solver.md §1) on the 3D box and cylinder, with the bounds of their
+  // predictor-corrector runs above: the integrator of the quick-accurate preset.
+  for (const auto& [id, tank] :
+       {std::pair{"sph.box3d.pulse-verlet", box}, std::pair{"sph.cyl3d.pulse-verlet", cyl}}) {
+    PulseSpec v{id, tank, 3, 2.0, {{0.2, 0.04, 0.03}}, {}, tol3};
+    v.integrator = "verlet";
+    if (!quick) v.res.push_back({0.15, 0.04, 0.03});  // the quick-accurate preset's dx, L/dx 15's bounds
+    cs.push_back(pulse_case(v));
   }
   return cs;
 }

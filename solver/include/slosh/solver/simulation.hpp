@@ -103,7 +103,8 @@ struct SimulationConfig {
   double xsph = 0.5;       ///< XSPH epsilon (Monaghan 1989); 0 = off
   std::string tensile =
       "auto";  ///< tensile correction (Monaghan 2000): "auto" (on with cubic-spline) | "on" | "off"
-  std::string integrator = "predictor-corrector";  ///< "predictor-corrector" (Monaghan 1989) | "symplectic"
+  std::string integrator =
+      "predictor-corrector";  ///< "predictor-corrector" (Monaghan 1989) | "symplectic" | "verlet"
   std::string precision =
       "single";              ///< pair arithmetic: "single" (float, r_ab from double positions) | "double"
   double cfl = 0.2;          ///< Courant number of the variable time step
