@@ -90,6 +90,20 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
   CHECK(s.solver.config.boundary == "adami");
   CHECK(s.solver.config.dx == 0.15);  // L/dx = 20 in the 3 m box
   CHECK(s.solver.config.integrator == "verlet");
+  // A file that gives the paper's terms, as the bundled study does: the accurate presets replace them.
+  const std::string paper_terms = std::string(kMinimal) +
+                                  "kernel = \"cubic-spline\"\ncoefsound = 35.0\nalpha = 0.1\ndelta = 0.0\n"
+                                  "integrator = \"predictor-corrector\"\n";
+  for (const char* preset : {"quick-accurate", "paper-accurate"}) {
+    CAPTURE(preset);
+    const auto& q = parse_study_text(paper_terms, "s.toml", {.preset = preset}).solver.config;
+    CHECK(q.kernel == "wendland-c2");
+    CHECK(q.coefsound == 15.0);
+    CHECK(q.alpha == 0.01);
+    CHECK(q.delta == 0.1);
+    CHECK(q.density_diffusion == "fourtakas");
+    CHECK(q.wall_impedance == 16.0);
+  }
   s = parse_study_text(kMinimal, "s.toml", {.preset = "paper-accurate"});
   CHECK(s.solver.config.boundary == "adami");
   CHECK(s.solver.config.alpha == 0.01);

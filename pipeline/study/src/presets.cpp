@@ -2,19 +2,28 @@
 // [presets.NAME] table, then --set). The numbers behind `quick` were measured on the 2-core development
 // machine; the measurements are in the preset texts below and the report's "Presets" section.
 #include <algorithm>
+#include <variant>
 
 #include "slosh/pipeline/study.hpp"
+#include "slosh/solver/config_fields.hpp"
 
 namespace slosh::pipeline {
 
 namespace {
 
 /// `p` on the accurate formulation (docs/solver.md section 8): its settings without the formulation terms
-/// it chose (alpha, delta), which the formulation's set gives.
+/// it chose (alpha, delta), then every setting of the formulation's set (3D) as the preset's own, so that
+/// they replace a study file's values as a preset's do (the bundled study gives the paper's kernel, c0,
+/// alpha and delta; left to the formulation they would stand, since it fills in only what no layer gave).
 Preset on_accurate(const Preset& p, std::string name, std::string summary) {
   Preset a{std::move(name), std::move(summary), {{"solver.formulation", "\"accurate\""}}};
   for (const auto& kv : p.settings)
     if (kv.first != "solver.alpha" && kv.first != "solver.delta") a.settings.push_back(kv);
+  for (const auto& f : solver::formulation_settings("accurate", 3)) {
+    const bool text = std::holds_alternative<std::string solver::SimulationConfig::*>(
+        solver::find_config_field(f.field)->member);
+    a.settings.push_back({"solver." + std::string(f.field), text ? "\"" + f.value + "\"" : f.value});
+  }
   return a;
 }
 
