@@ -276,7 +276,7 @@ __attribute__((target("avx2"))) inline void scatter_avx2(const float (*b)[kLanes
 /// mask (finite values, no contribution). The order of the sums depends only on the particle order, never
 /// on the thread count. With Scatter (the half stencil: each liquid pair visited once, from one side) the op
 /// also stores each lane's share of the neighbour b, and op.scatter adds a block's shares to the neighbours
-/// after the lane loop (a scalar loop: the lanes of a block hold distinct neighbours).
+/// after the lane loop, lane by lane (the lanes of a block hold distinct neighbours).
 template <int D, bool Moving, bool Scatter = false, class P, class Op, class Acc>
 [[gnu::always_inline]] inline void apply(NeighbourList<D, P>& nl, const Op& op, Acc& acc) {
   using T = typename op_real<Op>::type;

@@ -89,8 +89,8 @@ template <int D, class P, class Op, class Acc>
 #endif
 
 /// A corrective Verlet step every 10 steps (verlet.cpp). DualSPHysics' default is 40; at 40 the resonant
-/// pulse on the accurate formulation (3D box, dx 0.2 m) went unstable at t = 5.5 s (the centred two-step
-/// update amplifies the dissipative terms, density diffusion and viscosity, between corrective steps).
+/// pulse on the accurate formulation (3D box, dx 0.2 m) went unstable at t = 5.5 s (the density range grew
+/// from 3 s on); at 10 its period and damping are the predictor-corrector's to 1e-4 (sph.box3d.pulse-verlet).
 inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 
@@ -123,7 +123,8 @@ class Sim {
   void advance(double h, double ag_n, double ag_half);
   /// The Verlet step (verlet.cpp): one evaluation at t, ground acceleration ag there.
   void advance_verlet(double h, double ag);
-  /// Counting sort of the liquid by cell; `mid_step` also permutes the start-of-step copies.
+  /// Counting sort of the liquid by cell; `mid_step` also permutes the start-of-step copies (with Verlet v_n
+  /// and rho_n, the state at n - 1, always).
   void sort_fluid(bool mid_step);
   /// Re-sort if any particle may have moved more than skin/2 since the last sort.
   void ensure_grid(bool mid_step) {

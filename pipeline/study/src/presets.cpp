@@ -86,10 +86,9 @@ std::vector<Preset> builtin_presets() {
       named("quick"), "quick-accurate",
       "the quick preset's window and outputs on the accurate formulation (docs/solver.md section 8: Adami "
       "walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 sqrt(gD)) at dx = 0.15 m (L/dx = 20) "
-      "with the one-evaluation Verlet step; a resonant pulse in the 3 m box at dx 0.2 m: first-mode period "
-      "+1.65 % and damping 1.4 % of critical with either integrator, where the quick preset's terms give -15 "
-      "% "
-      "and 8 %");
+      "with the one-evaluation Verlet step: all 16 cases in 24 min on 2 cores (AMD EPYC with AVX-512); its "
+      "free decay: period +0.5 %, damping 1.4 % of critical, where the quick preset's terms give -13 % and "
+      "7.7 %");
   for (auto& [key, value] : qa.settings) {
     if (key == "solver.dx") value = "0.15";
     if (key == "periods.free_decay_amplitude") value = "0.3";  // 2 dx: whole lattice layers
