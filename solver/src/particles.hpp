@@ -63,6 +63,12 @@ struct Fluid {
     rate_d.assign(single ? 0 : np * kRate, 0.0);
     id.assign(np, 0);
   }
+  /// fn(rates): the rate records of this run's precision (float* or double*).
+  template <class F>
+  decltype(auto) with_rates(F&& fn) {
+    if (rate.empty()) return fn(rate_d.data());
+    return fn(rate.data());
+  }
   /// Rate slot k of particle i (RateSlot), in double.
   double rate_at(std::size_t i, std::size_t k) const {
     return rate.empty() ? rate_d[i * kRate + k] : static_cast<double>(rate[i * kRate + k]);

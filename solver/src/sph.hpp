@@ -164,6 +164,9 @@ class Sim {
   void update(double hdt, double max_u, bool rates_at_start);
   void begin_step();
   void save_start();
+  /// After a step of length h whose rates were `s`: the stats, thermal energy and force windows, the clock,
+  /// the health check.
+  void end_step(const EvalStats& s, double h);
   template <class Arr>
   void permute(Arr& arr, double pad);
 };

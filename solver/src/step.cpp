@@ -155,10 +155,7 @@ EvalStats Sim<D>::evaluate_k(double ag) {
   blocks.assign(nslab + nfin, EvalStats{});
   const bool single = cfg.precision == "single";
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
-    if (single)
-      std::fill(f.rate.begin() + lo * kRate, f.rate.begin() + hi * kRate, 0.0f);
-    else
-      std::fill(f.rate_d.begin() + lo * kRate, f.rate_d.begin() + hi * kRate, 0.0);
+    f.with_rates([&](auto* r) { std::fill(r + lo * kRate, r + hi * kRate, 0); });
   });
   // The float loop without the laminar and diffusion terms where they are off; double keeps one version.
   const bool general = p.nu4 != 0.0 || p.delta_hc0 != 0.0;
@@ -172,8 +169,7 @@ EvalStats Sim<D>::evaluate_k(double ag) {
     });
   }
   parallel_for(f.n, 8192, [&](std::size_t lo, std::size_t hi) {
-    blocks[nslab + lo / 8192] = single ? finish_rates(*this, f.rate.data(), ag, lo, hi)
-                                       : finish_rates(*this, f.rate_d.data(), ag, lo, hi);
+    blocks[nslab + lo / 8192] = f.with_rates([&](auto* r) { return finish_rates(*this, r, ag, lo, hi); });
   });
   EvalStats all;
   for (const auto& b : blocks) {
@@ -255,7 +251,7 @@ void Sim<D>::update(double hdt, double max_u, bool rates_at_start) {
       for (std::size_t i = lo; i < hi; ++i) f.rho[i] = f.rho_n[i] + hdt * f.drho[i];
     });
   };
-  f.rate.empty() ? body(f.rate_d.data()) : body(f.rate.data());
+  f.with_rates(body);
   // Boundary density clamped at rho >= rho0 after each update (SPHysics, DualSPHysics).
   for (std::size_t i = 0; i < bd.n; ++i) bd.rho[i] = std::max(p.rho0, bd.rho_n[i] + hdt * bd.drho[i]);
   grid.disp = grid.disp_n + hdt * max_u;
@@ -311,24 +307,30 @@ void Sim<D>::advance(double h, double ag_n, double ag_half) {
     }
     grid.disp = grid.disp_n + 0.5 * h * s1.max_u + 0.5 * h * (s2.max_u + h * s2.max_acc);
   }
-  last = s2;
-  thermal += h * s2.de;
-  // The wall forces of the rates that advance the step (at n + 1/2): their sum times h is exactly the
-  // momentum the walls gave the liquid over the step.
-  roof_window.add_step(s2.roof_fz, h);
-  shear_window.add_step(s2.wall_fx, h);
+  end_step(s2, h);
+}
+
+template <int D>
+void Sim<D>::end_step(const EvalStats& s, double h) {
+  last = s;
+  thermal += h * s.de;
+  // The wall forces of the rates that advance the step: their sum times h is exactly the momentum the walls
+  // gave the liquid over the step.
+  roof_window.add_step(s.roof_fz, h);
+  shear_window.add_step(s.wall_fx, h);
   t += h;
   ++step;
   check_health();
 }
 
-#define SLOSH_INSTANTIATE(D)                          \
-  template EvalStats Sim<D>::evaluate(double);        \
-  template void Sim<D>::shepard();                    \
-  template void Sim<D>::update(double, double, bool); \
-  template void Sim<D>::begin_step();                 \
-  template void Sim<D>::save_start();                 \
-  template void Sim<D>::advance(double, double, double);
+#define SLOSH_INSTANTIATE(D)                             \
+  template EvalStats Sim<D>::evaluate(double);           \
+  template void Sim<D>::shepard();                       \
+  template void Sim<D>::update(double, double, bool);    \
+  template void Sim<D>::begin_step();                    \
+  template void Sim<D>::save_start();                    \
+  template void Sim<D>::advance(double, double, double); \
+  template void Sim<D>::end_step(const EvalStats&, double);
 SLOSH_INSTANTIATE(2)
 SLOSH_INSTANTIATE(3)
 #undef SLOSH_INSTANTIATE

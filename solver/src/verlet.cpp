@@ -39,7 +39,7 @@ void Sim<D>::advance_verlet(double h, double ag) {
       }
     });
   };
-  f.rate.empty() ? body(f.rate_d.data()) : body(f.rate.data());
+  f.with_rates(body);
   // The dynamic boundary's densities the same way, clamped at rho >= rho0 (SPHysics, DualSPHysics); Adami
   // walls set theirs from the liquid before every evaluation.
   for (std::size_t i = 0; i < bd.n; ++i) {
@@ -48,13 +48,7 @@ void Sim<D>::advance_verlet(double h, double ag) {
     bd.rho[i] = std::max(p.rho0, from + span * bd.drho[i]);
   }
   grid.disp += h * s.max_u + 0.5 * h * h * s.max_acc;
-  last = s;
-  thermal += h * s.de;
-  roof_window.add_step(s.roof_fz, h);
-  shear_window.add_step(s.wall_fx, h);
-  t += h;
-  ++step;
-  check_health();
+  end_step(s, h);
 }
 
 template void Sim<2>::advance_verlet(double, double);
