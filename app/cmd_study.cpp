@@ -36,8 +36,8 @@ void add_study_commands(CLI::App& app) {
   auto preset = std::make_shared<std::string>();
   auto* preset_opt = cmd->add_option(
       "--preset,-p", *preset,
-      "quick (default: all 16 cases in <= 45 min on 2 cores) | paper | smoke | quick-accurate | "
-      "paper-accurate (docs/study.md). Given here, the preset "
+      "quick (default: all 16 cases in <= 45 min on 2 cores, accurate formulation) | quick-paper | paper | "
+      "smoke | paper-accurate (docs/study.md). Given here, the preset "
       "overrides the study file's values; left out, a value the study file gives wins over the default "
       "preset's (the bundled study always runs with quick unless another preset is given)");
   cmd->add_option("--out,-o", opt->out_dir, "Output folder (default study-out)");

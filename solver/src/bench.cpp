@@ -68,7 +68,7 @@ BenchReport bench(const SimulationConfig& cfg, int steps) {
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   r.simulated_s = sim.t - t0;
   r.pairs_per_evaluation = count_pairs<D>(sim);
-  r.evaluations_per_step = sim.p.verlet ? 1 : 2;
+  r.evaluations_per_step = cfg.rate_evaluations_per_step();
   r.bytes_per_particle = static_cast<double>(sim.memory_bytes()) / static_cast<double>(r.particles.total());
   return r;
 }

@@ -100,6 +100,8 @@ double SimulationConfig::smoothing_length() const { return coefh * std::sqrt(sta
 
 double SimulationConfig::sound_speed() const { return coefsound * std::sqrt(gravity * fill); }
 
+int SimulationConfig::rate_evaluations_per_step() const { return integrator == "verlet" ? 1 : 2; }
+
 double SimulationConfig::probe_distance() const {
   return probe_inset > 0.0 ? probe_inset : 2.0 * smoothing_length();
 }

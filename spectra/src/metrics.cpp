@@ -36,7 +36,19 @@ double husid_time(const std::vector<double>& h, double dt, double frac) {
   return dt * static_cast<double>(h.size() - 1);
 }
 
+std::vector<double> squared(const std::vector<double>& a) {
+  std::vector<double> a2(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a2[i] = a[i] * a[i];
+  return a2;
+}
+
 }  // namespace
+
+double arias_time(const TimeSeries& a, double fraction) {
+  if (a.size() < 2 || !(a.dt > 0)) throw InputError("arias time: need >= 2 samples and dt > 0");
+  const auto husid = integrate(squared(a.values), a.dt);
+  return a.t0 + (husid.back() > 0 ? husid_time(husid, a.dt, fraction) : 0.0);
+}
 
 RecordMetrics record_metrics(const TimeSeries& a) {
   if (a.size() < 2 || !(a.dt > 0)) throw InputError("record metrics: need >= 2 samples and dt > 0");
@@ -49,9 +61,9 @@ RecordMetrics record_metrics(const TimeSeries& a) {
   const auto d = integrate(v, a.dt);
   peak(v, a.dt, m.pgv, m.pgv_time);
   peak(d, a.dt, m.pgd, m.pgd_time);
-  std::vector<double> a2(a.size()), aa(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) a2[i] = a.values[i] * a.values[i], aa[i] = std::abs(a.values[i]);
-  const auto husid = integrate(a2, a.dt);
+  std::vector<double> aa(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) aa[i] = std::abs(a.values[i]);
+  const auto husid = integrate(squared(a.values), a.dt);
   m.arias = kPi / (2.0 * kGravity) * husid.back();
   m.cav = integrate(aa, a.dt).back();
   if (husid.back() > 0) {

@@ -102,6 +102,20 @@ TEST_CASE("pearson and fit_line against hand-worked values") {
   CHECK(p.coefficient == doctest::Approx(3.0).epsilon(1e-12));
 }
 
+TEST_CASE("max_window_sum: the running sum against every window summed afresh") {
+  const std::vector<double> v{0.5, -2, 3, 1, -0.25, 4, -7, 2, 2, 0};
+  for (std::size_t k = 1; k <= v.size() + 1; ++k) {
+    double brute = 0;  // every window of k samples (shorter at the start), summed from scratch
+    for (std::size_t end = 0; end < v.size(); ++end) {
+      double s = 0;
+      for (std::size_t i = end + 1 > k ? end + 1 - k : 0; i <= end; ++i) s += v[i];
+      brute = std::max(brute, s);
+    }
+    CHECK(an::max_window_sum(v, k) == doctest::Approx(brute).epsilon(1e-14));
+  }
+  CHECK(an::max_window_sum({-1, -2}, 1) == 0.0);
+}
+
 TEST_CASE("id_matches: a glob with * or ?, else a substring") {
   CHECK(an::id_matches("sph/*-kobe", "sph/rect-67-kobe"));
   CHECK_FALSE(an::id_matches("sph/*-kobe", "compare/rect-67-kobe"));

@@ -38,7 +38,7 @@ using slosh::test::study_error;
 
 TEST_CASE("study: the bundled paper study parses with every preset") {
   const auto file = slosh::test::source_dir() / "data/studies/paper.toml";
-  for (const char* preset : {"quick", "paper", "smoke", "quick-accurate", "paper-accurate"}) {
+  for (const char* preset : {"quick", "quick-paper", "paper", "smoke", "paper-accurate"}) {
     const Study s = parse_study(file, {.preset = preset});
     CHECK(s.tanks.size() == 2);
     CHECK(s.case_fills == std::vector<double>{2.00, 2.85});
@@ -74,19 +74,23 @@ TEST_CASE("study: defaults, a preset and --set overrides apply in that order") {
 }
 
 TEST_CASE("study: solver.formulation applies its settings where no layer gave the key") {
-  // The file sets alpha; the formulation fills in the rest of its set, and --set still wins over both.
-  const std::string text = std::string(kMinimal) + "formulation = \"accurate\"\nalpha = 0.02\n";
-  Study s = parse_study_text(text, "s.toml", {.overrides = {"solver.xsph=0.25"}});
+  // The file sets alpha; the formulation fills in the rest of its set, and --set still wins over both. A
+  // preset of the file's own that gives dx only (the built-in quick carries the accurate set itself).
+  const std::string text =
+      std::string(kMinimal) + "formulation = \"accurate\"\nalpha = 0.02\n[presets.bare.solver]\ndx = 0.2\n";
+  Study s = parse_study_text(text, "s.toml", {.preset = "bare", .overrides = {"solver.xsph=0.25"}});
   const auto& c = s.solver.config;
   CHECK(c.alpha == 0.02);
   CHECK(c.xsph == 0.25);
   CHECK(c.kernel == "wendland-c2");
   CHECK(c.boundary == "adami");
-  CHECK(c.delta == 0.1);  // the quick preset's value, equal to the set's
+  CHECK(c.delta == 0.1);  // the set's
   CHECK(std::count(s.applied.begin(), s.applied.end(), "solver.boundary = adami (formulation accurate)") ==
         1);
-  // The built-in presets on it: quick-accurate and paper-accurate, the paper preset keeps the paper's terms.
-  s = parse_study_text(kMinimal, "s.toml", {.preset = "quick-accurate"});
+  // The built-in presets on it: quick (the default) and paper-accurate are accurate, quick-paper and paper
+  // keep the paper's terms.
+  s = parse_study_text(kMinimal, "s.toml", {.preset = "quick"});
+  CHECK(s.solver.config.formulation == "accurate");
   CHECK(s.solver.config.boundary == "adami");
   CHECK(s.solver.config.dx == 0.15);  // L/dx = 20 in the 3 m box
   CHECK(s.solver.config.integrator == "verlet");
@@ -94,7 +98,7 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
   const std::string paper_terms = std::string(kMinimal) +
                                   "kernel = \"cubic-spline\"\ncoefsound = 35.0\nalpha = 0.1\ndelta = 0.0\n"
                                   "integrator = \"predictor-corrector\"\n";
-  for (const char* preset : {"quick-accurate", "paper-accurate"}) {
+  for (const char* preset : {"quick", "paper-accurate"}) {
     CAPTURE(preset);
     const auto& q = parse_study_text(paper_terms, "s.toml", {.preset = preset}).solver.config;
     CHECK(q.kernel == "wendland-c2");
@@ -108,8 +112,15 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
   CHECK(s.solver.config.boundary == "adami");
   CHECK(s.solver.config.alpha == 0.01);
   CHECK(s.solver.config.dx == 0.05);
+  for (const char* preset : {"paper", "quick-paper"}) {
+    CAPTURE(preset);
+    s = parse_study_text(kMinimal, "s.toml", {.preset = preset});
+    CHECK(s.solver.config.formulation == "paper");
+    CHECK(s.solver.config.boundary == "dynamic");
+    CHECK(s.solver.config.kernel == "cubic-spline");
+  }
+  CHECK(s.solver.config.dx == 0.2);  // quick-paper: the former quick preset
   s = parse_study_text(kMinimal, "s.toml", {.preset = "paper"});
-  CHECK(s.solver.config.boundary == "dynamic");
   CHECK(s.solver.config.kernel == "cubic-spline");
   CHECK(study_error(std::string(kMinimal) + "formulation = \"exact\"\n").find("formulation") !=
         std::string::npos);

@@ -49,14 +49,14 @@ TEST_CASE("study: semantic errors found after parsing name the file, line and ke
 TEST_CASE("study: a study file's value wins over the default preset, --preset wins over the file") {
   const Study implicit = parse_study_text(kStudy, "s.toml");
   CHECK(implicit.preset == "quick");
-  CHECK(implicit.solver.config.dx == 0.1);  // the file's, not quick's 0.2
+  CHECK(implicit.solver.config.dx == 0.1);  // the file's, not quick's 0.15
   CHECK(implicit.solver.window == 10.0);    // the file is silent: quick's
-  CHECK(applied_has(implicit, "solver.dx = 0.1 (s.toml:12; kept over preset quick's 0.2"));
+  CHECK(applied_has(implicit, "solver.dx = 0.1 (s.toml:12; kept over preset quick's 0.15"));
   CHECK(applied_has(implicit, "solver.window = 10 (preset quick; was 0 (default))"));
 
   const Study given = parse_study_text(kStudy, "s.toml", {.preset = "quick"});
-  CHECK(given.solver.config.dx == 0.2);
-  CHECK(applied_has(given, "solver.dx = 0.2 (preset quick; was 0.1, s.toml:12)"));
+  CHECK(given.solver.config.dx == 0.15);
+  CHECK(applied_has(given, "solver.dx = 0.15 (preset quick; was 0.1, s.toml:12)"));
   CHECK(given.at_key("solver.dx") == "preset quick: solver.dx");
 
   // An invalid file value is reported even when the given preset would replace it.

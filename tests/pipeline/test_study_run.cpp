@@ -2,6 +2,7 @@
 // budget: the smoke preset, a few minutes on 2 cores.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -152,6 +153,18 @@ TEST_CASE("study: the damping check's free decay runs and reports its period and
   REQUIRE(fd.contains("damping_ratio"));
   CHECK(fd["period_s"].get<double>() > 0);
   CHECK(fd["damping_ratio"].get<double>() > 0);
+  // The linear period it is measured against: w^2 = g k tanh(k D), k = pi / L (L = 3 m, D = 2 m).
+  const double k = std::acos(-1.0) / 3.0, T1 = 2 * std::acos(-1.0) / std::sqrt(9.81 * k * std::tanh(2 * k));
+  CHECK(fd["period_linear_s"].get<double>() == doctest::Approx(T1).epsilon(1e-9));  // g = 9.81 (units.hpp)
+  CHECK(
+      fd["period_error"].get<double>() ==
+      doctest::Approx(fd["period_s"].get<double>() / fd["period_linear_s"].get<double>() - 1).epsilon(1e-12));
+  // The three estimates that do not rest on the crossings (docs/solver.md section 8), as the report prints.
+  for (const char* key : {"damping_shear_fit", "damping_eta_fit", "damping_energy"}) {
+    CAPTURE(key);
+    REQUIRE(fd.contains(key));
+    CHECK(fd[key].get<double>() > 0);
+  }
   fs::remove_all(out);
   for (const auto& f : {err, toml, fs::path(err.string() + ".out")}) fs::remove(f);
 }

@@ -321,7 +321,7 @@ void add_studies(std::vector<Probe>& p) {
                "study",
                "study {dir}/s.toml --dry-run --preset quick",
                0,
-               {"(dx = 0.2 m,"},
+               {"(dx = 0.15 m,"},
                {},
                study(kStudy)});
 }

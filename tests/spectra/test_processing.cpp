@@ -103,6 +103,18 @@ TEST_CASE("record metrics of a stationary sine have closed forms") {
   CHECK(m.mean_period == doctest::Approx(1 / f).epsilon(1e-3));
 }
 
+TEST_CASE("Arias times of a step in amplitude, on the record's own clock") {
+  // a = 1 for t < 10 s, 3 from 10 s (to 20 s), sampled every 0.01 s: the trapezoidal Husid curve is t up to
+  // 9.99 s, 10.04 at 10 s (the step's interval: 0.01 (1 + 9) / 2), then 10.04 + 9 (t - 10); of 100.04 in all.
+  // 5 %: 5.002 at t = 5.002 s; 95 %: 95.038 at t = 10 + 84.998 / 9 s; both on the record's clock (t0 2 s).
+  slosh::TimeSeries ts;
+  ts.dt = 0.01, ts.t0 = 2.0;
+  for (int i = 0; i <= 2000; ++i) ts.values.push_back(i < 1000 ? 1.0 : 3.0);
+  CHECK(sp::arias_time(ts, 0.05) == doctest::Approx(2.0 + 5.002).epsilon(1e-9));
+  CHECK(sp::arias_time(ts, 0.95) == doctest::Approx(2.0 + 10.0 + 84.998 / 9.0).epsilon(1e-9));
+  CHECK_THROWS_AS(sp::arias_time(slosh::TimeSeries{}, 0.05), slosh::InputError);
+}
+
 TEST_CASE("Fourier amplitude of a sine and Konno-Ohmachi smoothing of a flat spectrum") {
   const auto ts = sine(5.0, 0.01, 9.99, 1.0);  // 1000 samples, 50 whole periods
   const auto s = sp::fourier_amplitude(ts);

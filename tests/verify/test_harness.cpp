@@ -2,6 +2,7 @@
 // verify.json schema, that a wrong expected value fails the run, --only filtering, and the signal analysis.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -257,13 +258,29 @@ TEST_CASE("quick and full catalogues: unique ids, SPH cases present, full is fin
   }
   // The strong-motion pair: one record, the two formulations, the accurate one checked (shared data needed).
   for (const auto& c : f)
-    if (c.id.starts_with("kobe.box3d")) {
+    if (c.id.starts_with("kobe.box3d-0.6g")) {
       CHECK(c.shared_files == std::vector<std::string>{"records/kobe_1995_KJMA_000.AT2"});
       REQUIRE(c.sims.size() == 1);
       CHECK(c.sims[0].config.formulation == (c.id.ends_with("-paper") ? "paper" : "accurate"));
       CHECK(c.sims[0].config.duration == 14.0);
       CHECK(c.sims[0].whole_budget);
     }
+  // The roof at 95 %: one case per formulation, dx 0.1 and 0.07 m in that order (the coarser first, so
+  // that a stopped run keeps it), full only.
+  for (const char* id : {"kobe.box3d-95.roof", "kobe.box3d-95.roof-paper"}) {
+    CHECK_MESSAGE(!has(q, id), id);
+    REQUIRE_MESSAGE(has(f, id), id);
+    const auto& c = *std::find_if(f.begin(), f.end(), [&](const auto& x) { return x.id == id; });
+    REQUIRE(c.sims.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const auto& cfg = c.sims[i].config;
+      CHECK(cfg.dx == (i == 0 ? 0.1 : 0.07));
+      CHECK(cfg.fill == 2.85);
+      CHECK(cfg.dim == 3);
+      CHECK(cfg.formulation == (std::string(id).ends_with("-paper") ? "paper" : "accurate"));
+      CHECK(c.sims[i].whole_budget);
+    }
+  }
   // Its 2D counterpart runs in CI (quick): accurate, L/dx = 60, the same 14 s, beside the other cases.
   for (const auto& c : q)
     if (c.id == "kobe.box2d-0.6g") {

@@ -42,6 +42,16 @@ double max_abs(const std::vector<double>& v) {
   return m;
 }
 
+double max_window_sum(const std::vector<double>& v, std::size_t k) {
+  double best = 0, run = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    run += v[i];
+    if (i >= k) run -= v[i - k];
+    best = std::max(best, run);
+  }
+  return best;
+}
+
 std::vector<double> interp(const std::vector<double>& t, const std::vector<double>& y,
                            const std::vector<double>& at) {
   if (t.empty()) return std::vector<double>(at.size(), kNaN);

@@ -1,6 +1,6 @@
 // Built-in presets. Each is a list of overrides applied on top of the study file (then a study file's own
-// [presets.NAME] table, then --set). The numbers behind `quick` were measured on the 2-core development
-// machine; the measurements are in the preset texts below and the report's "Presets" section.
+// [presets.NAME] table, then --set). The numbers behind `quick` and `quick-paper` were measured on the 2-core
+// development machine; the measurements are in the preset texts below and the report's "Presets" section.
 #include <algorithm>
 #include <variant>
 
@@ -31,13 +31,12 @@ Preset on_accurate(const Preset& p, std::string name, std::string summary) {
 
 std::vector<Preset> builtin_presets() {
   std::vector<Preset> v = {
-      {"quick",
-       "all 16 cases on a 2-core machine in at most 45 minutes: coarse 3D SPH (dx = 0.2 m, L/dx = 15) over "
-       "a 10 s strong-motion window, with delta-SPH 0.1 and alpha = 0.01 instead of the paper's alpha = 0.1 "
+      {"quick-paper",
+       "the former quick preset, on the paper's terms: coarse 3D SPH (dx = 0.2 m, L/dx = 15) over a 10 s "
+       "strong-motion window with delta-SPH 0.1 and alpha = 0.01 instead of the paper's alpha = 0.1 "
        "(declared deviation, docs/solver.md 1: at this dx the paper's settings let the 95 % cylinder jam "
-       "against "
-       "the roof, roof force 6.6 MN, and leak through the bottom at t = 8.5-8.9 s under all three motions "
-       "tried; with delta-SPH the same Kobe case completes, roof force 0.66 MN)",
+       "against the roof, roof force 6.6 MN, and leak through the bottom at t = 8.5-8.9 s under all three "
+       "motions tried); its free decay: period -13 %, damping 7.7 % of critical (water: 0.5 %)",
        {{"solver.dim", "3"},
         {"solver.dx", "0.2"},
         {"solver.window", "10.0"},
@@ -82,19 +81,20 @@ std::vector<Preset> builtin_presets() {
   const auto named = [&](const char* n) {
     return *std::find_if(v.begin(), v.end(), [&](auto& p) { return p.name == n; });
   };
-  Preset qa = on_accurate(
-      named("quick"), "quick-accurate",
-      "the quick preset's window and outputs on the accurate formulation (docs/solver.md section 8: Adami "
-      "walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 sqrt(gD)) at dx = 0.15 m (L/dx = 20) "
-      "with the one-evaluation Verlet step: all 16 cases in 24 min on 2 cores (AMD EPYC with AVX-512); its "
-      "free decay: period +0.5 %, damping 1.4 % of critical, where the quick preset's terms give -13 % and "
-      "7.7 %");
-  for (auto& [key, value] : qa.settings) {
+  // The default: the accurate formulation (docs/solver.md section 8) at L/dx = 20, within the 45 min budget.
+  Preset quick = on_accurate(
+      named("quick-paper"), "quick",
+      "all 16 cases on a 2-core machine in at most 45 minutes: 3D SPH on the accurate formulation "
+      "(docs/solver.md section 8: Adami walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 "
+      "sqrt(gD)) at dx = 0.15 m (L/dx = 20) with the one-evaluation Verlet step, over a 10 s strong-motion "
+      "window: 24 min on 2 cores (AMD EPYC with AVX-512); its free decay: period +0.5 %, damping 1.4 % of "
+      "critical, where the paper's terms at dx = 0.2 m (quick-paper) give -13 % and 7.7 %");
+  for (auto& [key, value] : quick.settings) {
     if (key == "solver.dx") value = "0.15";
     if (key == "periods.free_decay_amplitude") value = "0.3";  // 2 dx: whole lattice layers
   }
-  qa.settings.push_back({"solver.integrator", "\"verlet\""});
-  v.push_back(std::move(qa));
+  quick.settings.push_back({"solver.integrator", "\"verlet\""});
+  v.insert(v.begin(), std::move(quick));
   v.push_back(
       on_accurate(named("paper"), "paper-accurate",
                   "the paper's resolution (dx = 0.05 m) and whole records on the accurate formulation "

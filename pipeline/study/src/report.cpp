@@ -82,6 +82,26 @@ void motions_section(std::ostream& o, const Context& c, const Study& st) {
   o << "</table>\n";
 }
 
+/// The free-decay check's period against linear theory and its damping by the four estimates
+/// (stage_cases.cpp, free_decay_measure).
+std::string damping_paragraph(const std::string& id, const json& u, double analytic_damping) {
+  const auto val = [&](const char* key, int digits) {
+    return u.contains(key) ? num(u[key].get<double>(), digits) : std::string("—");
+  };
+  const std::string err =
+      u.contains("period_error") ? fmt::format("{:+.1f} %", 100 * u["period_error"].get<double>()) : "—";
+  return fmt::format(
+      "<p><b>Measured numerical damping</b> ({}): free decay of a {} m first-mode tilt over {} s with these "
+      "settings: period {} s against the linear {} s (error {}); damping ratio {} of critical from the "
+      "half-cycle peaks of the antisymmetric wall elevation, {} from a damped-sinusoid fit to the base "
+      "shear, "
+      "{} from the same fit to the wall elevation, {} from the decrement of the sloshing energy (all from "
+      "T1/2 on; water: 0.005; the analytic model uses {}).</p>\n",
+      html_escape(id), u.value("amplitude_m", 0.0), u.value("duration_s", 0.0), val("period_s", 4),
+      val("period_linear_s", 4), err, val("damping_ratio", 4), val("damping_shear_fit", 4),
+      val("damping_eta_fit", 4), val("damping_energy", 4), analytic_damping);
+}
+
 void preset_section(std::ostream& o, const Context& c, const Study& st, const std::vector<std::string>& fd) {
   o << "<h2 id=preset>Preset and resolution</h2>\n<p>Preset <b>" << html_escape(st.preset) << "</b>.";
   for (const auto& p : builtin_presets())
@@ -97,15 +117,7 @@ void preset_section(std::ostream& o, const Context& c, const Study& st, const st
         << ": " << html_escape(c.dep_error(id)) << "</p>\n";
       continue;
     }
-    const auto& u = c.upstream(id);
-    o << fmt::format(
-        "<p><b>Measured numerical damping</b> ({}): free decay of a {} m first-mode tilt over {} s with "
-        "these settings: period {} s, damping ratio {} of critical (least-squares log decrement of the "
-        "half-cycle peaks of the antisymmetric wall elevation from T1/2 on; water: 0.005; the analytic model "
-        "uses {}).</p>\n",
-        html_escape(id), u.value("amplitude_m", 0.0), u.value("duration_s", 0.0),
-        u.contains("period_s") ? num(u["period_s"].get<double>(), 4) : "—",
-        u.contains("damping_ratio") ? num(u["damping_ratio"].get<double>(), 4) : "—", st.analytic.damping);
+    o << damping_paragraph(id, c.upstream(id), st.analytic.damping);
   }
   o << "<p>Settings changed from the study file, in order:</p><ul>\n";
   for (const auto& a : st.applied) o << "<li><code>" << html_escape(a) << "</code></li>\n";

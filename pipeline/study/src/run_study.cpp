@@ -20,8 +20,8 @@ namespace slosh::pipeline {
 namespace fs = std::filesystem;
 
 // Measured SPH speed used for the ETA printed before a run: particle-steps per second per thread of the
-// predictor-corrector step (2 rate evaluations) on the 2-core development machine, from `slosh study
-// --preset quick` runs (below). The ETA scales it by the threads a case gets.
+// predictor-corrector step (2 rate evaluations; a Verlet step counts as half of one) on the 2-core
+// development machine (below). The ETA scales it by the threads a case gets.
 // Measured 2026-12-13 (single-precision pair loop, AVX-512) with `slosh simulate --threads 1`, 3 m box at
 // 95 % fill: 1.0e6 at dx = 0.15 m (13 424 particles), 1.0e6 at dx = 0.17 m, 0.98e6 at dx = 0.2 m; bench/sph
 // gives 0.9e6 at dx = 0.05 m.
@@ -74,7 +74,7 @@ double measured_speed(const fs::path& manifest) {
       const auto& o = t.at("outputs");
       if (o.value("resumed", false)) continue;
       work += static_cast<double>(o.value("particles_fluid", 0) + o.value("particles_boundary", 0)) *
-              static_cast<double>(o.value("steps", 0));
+              static_cast<double>(o.value("steps", 0)) * 0.5 * o.value("evaluations_per_step", 2);
       thread_s += t.value("seconds", 0.0) * t.value("threads", 1);
     }
   } catch (const std::exception&) {
@@ -91,7 +91,7 @@ void print_plan(const Study& st, const TaskGraph& g, int threads, int per_case, 
     if (!g.contains("sph/" + p["case"].get<std::string>())) continue;
     const double window = st.solver.window > 0 ? st.solver.window : 20.0;
     const double n = static_cast<double>(p["fluid"].get<std::size_t>() + p["boundary"].get<std::size_t>());
-    work += n * window / p["dt_estimate_s"].get<double>();
+    work += n * window / p["dt_estimate_s"].get<double>() * 0.5 * p["evaluations_per_step"].get<int>();
     fluid_max = std::max(fluid_max, p["fluid"].get<std::size_t>());
     ++cases;
   }

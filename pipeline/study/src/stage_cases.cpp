@@ -179,6 +179,7 @@ json run_sph(Context& c, const Study& st, const StudyCase& k) {
           {"particles_fluid", s.particles.fluid},
           {"particles_boundary", s.particles.boundary},
           {"steps", s.steps},
+          {"evaluations_per_step", cfg.rate_evaluations_per_step()},
           {"t_end_s", s.t_end},
           {"wall_s", s.wall_s},
           {"resumed", s.resumed},
@@ -221,17 +222,6 @@ std::string free_decay_id(const Study& st, const std::string& tank, double fill)
   return "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill);
 }
 
-/// Largest sum of `impulse` over any `k` consecutive output intervals (the impulse of one impact).
-double max_window_sum(const std::vector<double>& impulse, std::size_t k) {
-  double best = 0, run = 0;
-  for (std::size_t i = 0; i < impulse.size(); ++i) {
-    run += impulse[i];
-    if (i >= k) run -= impulse[i - k];
-    best = std::max(best, run);
-  }
-  return best;
-}
-
 json run_compare(Context& c, const Study& st, const StudyCase& k) {
   const auto an = read_csv(c.out_dir() / c.upstream("analytic/" + k.id())["files"][0].get<std::string>());
   const auto sp = read_csv(c.out_dir() / ("cases/" + k.id() + "/probes.csv"));
@@ -262,7 +252,7 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
   // The largest impulse of the roof over any window of about 0.05 s (whole output intervals).
   const double out_dt = st.solver.config.output_dt;
   const auto k_int = static_cast<std::size_t>(std::max(1L, std::lround(0.05 / out_dt)));
-  const double impulse = max_window_sum(sp.col("roof_impulse_Ns"), k_int);
+  const double impulse = analysis::max_window_sum(sp.col("roof_impulse_Ns"), k_int);
   const double r_pos = analysis::pearson(s_pos, a_pos), r_neg = analysis::pearson(s_neg, a_neg);
   const double freeboard = sph.at("freeboard_m").get<double>(), h = sph.at("h_m").get<double>();
   json flags = json::array();
@@ -288,15 +278,23 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
           {"window_s", t.empty() ? 0.0 : t.back()}};
 }
 
-/// Period and damping of a released tilt, with the fit the verification cases use (fit_released_tilt).
-json free_decay_measure(const std::vector<double>& t, const std::vector<double>& pos,
-                        const std::vector<double>& neg, double T1) {
-  analysis::Probes p;
-  p.t = t, p.eta_pos = pos, p.eta_neg = neg;
+/// Period and damping of a released tilt: the zero-crossing fit the verification cases use
+/// (fit_released_tilt), its error against the linear period T1, and the three estimates of docs/solver.md
+/// section 8 that do not rest on one probe's crossings (damped-sinusoid fits to the base shear and to the
+/// antisymmetric wall elevation, the sloshing energy's decrement), all from T1/2 on.
+json free_decay_measure(const analysis::Probes& p, double T1) {
   const auto fit = analysis::fit_released_tilt(p, T1);
-  json out = {{"crossings", fit.crossings.size()}, {"peaks", fit.peak_a.size()}};
-  if (std::isfinite(fit.period)) out["period_s"] = fit.period;
+  json out = {{"crossings", fit.crossings.size()}, {"peaks", fit.peak_a.size()}, {"period_linear_s", T1}};
+  if (std::isfinite(fit.period)) out["period_s"] = fit.period, out["period_error"] = fit.period / T1 - 1;
   if (std::isfinite(fit.damping)) out["damping_ratio"] = fit.damping;
+  const auto e = analysis::estimate_damping(p, 0.5 * T1, std::isfinite(fit.period) ? fit.period : T1,
+                                            std::isfinite(fit.damping) ? fit.damping : 0.01);
+  const auto put = [&](const char* key, double v) {
+    if (std::isfinite(v)) out[key] = v;
+  };
+  put("damping_shear_fit", e.shear.converged ? e.shear.damping : analysis::kNaN);
+  put("damping_eta_fit", e.eta.converged ? e.eta.damping : analysis::kNaN);
+  put("damping_energy", e.energy.damping);
   return out;
 }
 
@@ -304,9 +302,8 @@ json run_free_decay(Context& c, const Study& st, const std::string& tank, double
   const auto cfg = free_decay_config(st, tank, fill);
   const std::string dir = free_decay_id(st, tank, fill);
   run_solver(c, cfg, dir);
-  const auto sp = read_csv(c.out_dir() / (dir + "/probes.csv"));
   const double T1 = analytic::sloshing_modes(cfg.tank, fill, 1).at(0).period;
-  json m = free_decay_measure(sp.col("t_s"), sp.col("eta_pos_m"), sp.col("eta_neg_m"), T1);
+  json m = free_decay_measure(analysis::read_probes(c.out_dir() / (dir + "/probes.csv")), T1);
   m["files"] = {dir + "/probes.csv"};
   m["tank"] = tank;
   m["fill_m"] = fill;
@@ -350,6 +347,7 @@ void add_period_tasks(TaskGraph& g, const StageEnv& env) {
     g.add({.id = free_decay_id(st, tank, fill),
            .kind = "freedecay",
            .inputs = fin,
+           .version = "2",
            .heavy = true,
            .run = [st, tank = tank, fill = fill](Context& c) { return run_free_decay(c, st, tank, fill); }});
   }
@@ -411,19 +409,21 @@ json sph_plan(const Study& st) {
          {"fluid", n.fluid},
          {"boundary", n.boundary},
          {"dt_estimate_s", dt},
+         {"evaluations_per_step", cfg.rate_evaluations_per_step()},
          {"resolution_limit", resolution_limit(cfg.tank.height - cfg.fill, cfg.smoothing_length(), cfg.dx)}});
   }
   return out;
 }
 
 WorkEstimate heavy_work(const Study& st, const TaskGraph& g) {
-  // Particle-steps: (liquid + wall particles) x duration / (CFL h / c0), as in sph_plan(). The window of a
-  // whole-record run is not known before the motions are processed: 20 s stands in for every case, so the
-  // estimate (and a --shard assignment built on it) depends on the study alone.
+  // Particle-steps: (liquid + wall particles) x duration / (CFL h / c0), as in sph_plan(), a Verlet step
+  // counted as half a predictor-corrector one (one rate evaluation of two). The window of a whole-record
+  // run is not known before the motions are processed: 20 s stands in for every case, so the estimate (and a
+  // --shard assignment built on it) depends on the study alone.
   auto steps = [](const solver::SimulationConfig& c, double duration) {
     const auto n = solver::count_particles(c);
     return static_cast<double>(n.fluid + n.boundary) * duration /
-           (c.cfl * c.smoothing_length() / c.sound_speed());
+           (c.cfl * c.smoothing_length() / c.sound_speed()) * (0.5 * c.rate_evaluations_per_step());
   };
   WorkEstimate w;
   const double window = st.solver.window > 0 ? st.solver.window : 20.0;

@@ -8,6 +8,7 @@
 #include "slosh/common/io.hpp"
 #include "slosh/common/parallel.hpp"
 #include "slosh/common/units.hpp"
+#include "slosh/spectra/metrics.hpp"
 #include "slosh/spectra/processing.hpp"
 #include "slosh/spectra/record.hpp"
 #include "slosh/spectra/spectrum.hpp"
@@ -47,18 +48,6 @@ fs::path find_record(const MotionSpec& m, const StageEnv& env) {
 
 std::string file_hash(const fs::path& p) { return fnv1a64_hex(read_text_file(p)); }
 
-/// First time at which the Husid plot (cumulative a^2) reaches `fraction`, s.
-double arias_time(const TimeSeries& a, double fraction) {
-  double total = 0;
-  for (double v : a.values) total += v * v;
-  double acc = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    acc += a.values[i] * a.values[i];
-    if (acc >= fraction * total) return a.time(i);
-  }
-  return a.duration();
-}
-
 json process_motion(Context& c, const MotionSpec& m, const ProcessingSettings& ps, const json& in) {
   TimeSeries a;
   std::string source;
@@ -93,7 +82,7 @@ json process_motion(Context& c, const MotionSpec& m, const ProcessingSettings& p
   }
   double factor = 1.0;
   if (ps.scale_pga != "none") factor = spectra::scale_to_pga(a, parse_acceleration(ps.scale_pga));
-  const double t5 = arias_time(a, 0.05), t95 = arias_time(a, 0.95);
+  const double t5 = spectra::arias_time(a, 0.05), t95 = spectra::arias_time(a, 0.95);
   spectra::MotionFileMeta meta;
   meta.source = synthetic ? "synthetic" : source;
   meta.synthetic = synthetic;

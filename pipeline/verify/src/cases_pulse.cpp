@@ -210,12 +210,12 @@ std::vector<Case> sph_pulse_cases(Level level) {
     cs.push_back(pulse_case(s));
   }
   // The one-evaluation Verlet step (docs/solver.md §1) on the 3D box and cylinder, with the bounds of their
-  // predictor-corrector runs above: the integrator of the quick-accurate preset.
+  // predictor-corrector runs above: the integrator of the quick preset.
   for (const auto& [id, tank] :
        {std::pair{"sph.box3d.pulse-verlet", box}, std::pair{"sph.cyl3d.pulse-verlet", cyl}}) {
     PulseSpec v{id, tank, 3, 2.0, {{0.2, 0.04, 0.03}}, {}, tol3};
     v.integrator = "verlet";
-    if (!quick) v.res.push_back({0.15, 0.04, 0.03});  // the quick-accurate preset's dx, L/dx 15's bounds
+    if (!quick) v.res.push_back({0.15, 0.04, 0.03});  // the quick preset's dx, L/dx 15's bounds
     cs.push_back(pulse_case(v));
   }
   return cs;

@@ -371,7 +371,8 @@ VerifyReport run_verify(const VerifyOptions& o) {
 std::vector<Case> catalogue(Level level, const fs::path& shared) {
   std::vector<Case> all;
   const fs::path sh = shared.empty() ? default_shared_dir() : shared;
-  for (auto&& group : {spectra_cases(level), analytic_cases(level), sph_cases(level), kobe_cases(level, sh)})
+  for (auto&& group : {spectra_cases(level), analytic_cases(level), sph_cases(level), kobe_cases(level, sh),
+                       roof_cases(level, sh)})
     for (auto& c : group) all.push_back(c);
   std::set<std::string> ids;
   for (const auto& c : all)

@@ -13,8 +13,8 @@ struct BenchReport {
   double wall_s = 0.0;                ///< wall time of the timed steps (setup excluded)
   double simulated_s = 0.0;           ///< simulated time covered by the timed steps
   double pairs_per_evaluation = 0.0;  ///< pairs closer than 2h, counted from both sides, per rate evaluation
-  int evaluations_per_step = 2;       ///< rate evaluations per step (2 for both integrators)
-  double bytes_per_particle = 0.0;    ///< measured from the allocated arrays
+  int evaluations_per_step = 2;  ///< rate evaluations per step (SimulationConfig::rate_evaluations_per_step)
+  double bytes_per_particle = 0.0;  ///< measured from the allocated arrays
   int threads = 0;
   const char* compaction = "";  ///< the float neighbour list's compaction on this CPU: avx512, avx2, portable
 };

@@ -145,6 +145,8 @@ struct SimulationConfig {
   double smoothing_length() const;
   /// Reference sound speed c0 = coefsound sqrt(g D), m/s.
   double sound_speed() const;
+  /// Rate evaluations per time step: 1 for the Verlet step, 2 for the predictor-corrector and symplectic.
+  int rate_evaluations_per_step() const;
   /// Distance of the wall elevation lines inside the wall: probe_inset, or 2h when it is 0, m.
   double probe_distance() const;
   /// Every field by name, with units ("dx_m"), plus the derived h_m and c0_m_s and the excitation's details

@@ -27,4 +27,9 @@ struct RecordMetrics {
 
 RecordMetrics record_metrics(const TimeSeries& accel_si);
 
+/// Time (s, on the record's own clock, t0 included) at which the Husid curve (trapezoidal cumulative a^2,
+/// normalised) first reaches `fraction` in [0, 1], linear between samples: 0.05 and 0.95 bound the
+/// strong-motion window of the 5-95 % significant duration. InputError on fewer than 2 samples.
+double arias_time(const TimeSeries& accel, double fraction);
+
 }  // namespace slosh::spectra

@@ -45,6 +45,10 @@ std::vector<double> slice(const std::vector<double>& t, const std::vector<double
 
 double max_abs(const std::vector<double>& v);
 
+/// Largest sum of `v` over any `k` >= 1 consecutive samples, 0 when none is positive (the impulse of one
+/// impact from per-interval impulses).
+double max_window_sum(const std::vector<double>& v, std::size_t k);
+
 /// Pearson correlation coefficient of the first min(|a|, |b|) samples (gsl_stats_correlation); NaN when
 /// undefined (fewer than 2 samples or a constant series).
 double pearson(const std::vector<double>& a, const std::vector<double>& b);

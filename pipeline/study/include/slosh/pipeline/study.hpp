@@ -154,7 +154,7 @@ struct Preset {
   std::string summary;
   std::vector<std::pair<std::string, std::string>> settings;  ///< key, TOML value
 };
-/// quick, paper, smoke, quick-accurate, paper-accurate (see presets.cpp for the measured numbers behind
+/// quick, quick-paper, paper, smoke, paper-accurate (see presets.cpp for the measured numbers behind
 /// them).
 std::vector<Preset> builtin_presets();
 

@@ -162,6 +162,7 @@ std::vector<Case> spectra_cases(Level level);
 std::vector<Case> analytic_cases(Level level);
 std::vector<Case> sph_cases(Level level);
 std::vector<Case> kobe_cases(Level level, const std::filesystem::path& shared);
+std::vector<Case> roof_cases(Level level, const std::filesystem::path& shared);
 
 /// --only: a comma-separated list of globs (* and ?) matched against case ids; a pattern without * or ?
 /// matches ids that contain it. Empty: everything.
