@@ -76,8 +76,10 @@ std::string resolution_notes(const Study& s) {
   const auto& sc = s.solver.config;
   const double h = sc.coefh * std::sqrt(static_cast<double>(sc.dim)) * sc.dx;
   std::string n = fmt::format(
-      "SPH: {}D, dx = {} m (paper 0.05 m), h = {:.3f} m, window {} s starting {}; alpha = {}, delta-SPH {}. ",
-      sc.dim, sc.dx, h, v.window > 0 ? fmt::format("{}", v.window) : std::string("= whole record"),
+      "SPH: {}D, dx = {} m (paper 0.05 m), {} formulation, h = {:.3f} m, window {} s starting {}; "
+      "alpha = {}, delta-SPH {}. ",
+      sc.dim, sc.dx, sc.formulation, h,
+      v.window > 0 ? fmt::format("{}", v.window) : std::string("= whole record"),
       v.window_start == "auto" ? std::string("1 s before 5 % Arias intensity")
                                : v.window_start + " s into the record",
       sc.alpha, sc.delta > 0 ? fmt::format("delta = {}", sc.delta) : std::string("off"));
@@ -85,15 +87,17 @@ std::string resolution_notes(const Study& s) {
     const double freeboard = 0.15;
     n += fmt::format(
         "Cannot resolve: features smaller than about 2h = {:.2f} m - the 0.15 m freeboard at 95 % fill is "
-        "{:.1f} "
-        "particle spacings, so roof impact is coarse and its force is an estimate; thin jets and breaking "
-        "crests; "
-        "wave amplitudes below about dx/2 = {:.3f} m. Numerical damping grows with dx (artificial viscosity "
-        "acts like "
-        "nu ~ alpha h c0 / 10, docs/solver.md section 1): expect lower SPH peaks and a faster decay than the "
-        "analytic "
-        "model (0.5 % damping).",
+        "{:.1f} particle spacings, so roof impact is coarse and its force is an estimate; thin jets and "
+        "breaking crests; wave amplitudes below about dx/2 = {:.3f} m. ",
         2 * h, freeboard / sc.dx, sc.dx / 2);
+    // The paper's terms damp more at coarser dx; the accurate formulation's damping is small and measured
+    // by the free decay below (docs/solver.md section 8).
+    n += sc.formulation == "paper"
+             ? "Numerical damping grows with dx (artificial viscosity acts like nu ~ alpha h c0 / 10, "
+               "docs/solver.md section 1): expect lower SPH peaks and a faster decay than the analytic model "
+               "(0.5 % damping)."
+             : "Numerical damping is small on this formulation but not zero: the free-decay check "
+               "(periods.damping_check) measures it.";
   }
   return n;
 }
