@@ -4,8 +4,10 @@ slosh_add_test(test_pipeline_dag SOURCES test_dag.cpp test_dag_degraded.cpp LIBS
 slosh_add_test(test_pipeline_dag_shared SOURCES test_dag_shared.cpp LIBS slosh::pipeline_dag LABEL unit)
 slosh_add_test(test_pipeline_analysis SOURCES test_analysis.cpp test_damped_fit.cpp LIBS slosh::pipeline_analysis
                LABEL unit)
-slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline_study
+slosh_add_test(test_pipeline_study SOURCES test_study.cpp test_study_errors.cpp LIBS slosh::pipeline_study slosh::pipeline_analysis
                LABEL unit)
+target_include_directories(test_pipeline_study PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/study/src
+                                                       ${PROJECT_SOURCE_DIR}/pipeline/dag/src)
 # SimulationConfig's field table against to_json, the simulate options (through the executable) and the
 # study keys.
 slosh_add_test(test_config_fields SOURCES test_config_fields.cpp LIBS slosh::pipeline_study LABEL unit)

@@ -6,6 +6,7 @@
 #include "shared_data.hpp"
 #include "slosh/common/error.hpp"
 #include "slosh/pipeline/study.hpp"
+#include "stages.hpp"
 #include "study_error.hpp"
 
 using namespace slosh::pipeline;
@@ -124,6 +125,15 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
   CHECK(s.solver.config.kernel == "cubic-spline");
   CHECK(study_error(std::string(kMinimal) + "formulation = \"exact\"\n").find("formulation") !=
         std::string::npos);
+}
+
+TEST_CASE("study: a case whose liquid left the tank, or whose roof touches still water, says why") {
+  using slosh::pipeline::detail::containment_limit, slosh::pipeline::detail::resolution_limit;
+  CHECK(containment_limit(0.0).empty());
+  CHECK(containment_limit(3.0).starts_with("3 liquid particles beyond the tank's inner surface at times"));
+  CHECK(resolution_limit(0.15, 0.075, 0.05).empty());  // 2h = freeboard: resolved
+  CHECK(resolution_limit(0.15, 0.239, 0.15) ==
+        "not resolved at dx = 0.15 m: 2h = 0.478 m > freeboard 0.150 m");
 }
 
 TEST_CASE("study: a study file may define or extend presets") {

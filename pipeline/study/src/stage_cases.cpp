@@ -258,6 +258,12 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
   json flags = json::array();
   if (const std::string why = resolution_limit(freeboard, h, st.solver.config.dx); !why.empty())
     flags.push_back({{"cell", "roof"}, {"why", why}});
+  double outside = 0;  // liquid beyond the walls at any sample (docs/solver.md section 3)
+  if (const auto hp = c.out_dir() / ("cases/" + k.id() + "/health.csv"); fs::exists(hp))
+    for (double v : analysis::read_health(hp).outside) outside = std::max(outside, v);
+  if (const std::string why = containment_limit(outside); !why.empty())
+    for (const char* cell : {"amplitude", "roof"})
+      flags.push_back({{"cell", cell}, {"why", k.id() + ": " + why}});
   if (sph_wall_max < 0.5 * st.solver.config.dx)
     flags.push_back({{"cell", "amplitude"},
                      {"why", fmt::format("not resolved at dx = {} m: amplitude {:.3f} m < dx/2",
@@ -274,6 +280,7 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
           {"roof_impulse_window_s", static_cast<double>(k_int) * out_dt},
           {"freeboard_m", freeboard},
           {"two_h_m", 2 * h},
+          {"outside_max", outside},
           {"flags", flags},
           {"window_s", t.empty() ? 0.0 : t.back()}};
 }
@@ -388,7 +395,7 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
            .kind = "compare",
            .deps = {"analytic/" + k.id(), "sph/" + k.id()},
            .inputs = {{"case", base}, {"dx", st.solver.config.dx}, {"output_dt", st.solver.config.output_dt}},
-           .version = "2",
+           .version = "3",
            .run = [st, k](Context& c) { return run_compare(c, st, k); }});
   }
 }

@@ -180,7 +180,8 @@ json table3(Context& c, const Study& st) {
       "eta_w + c s^2 fitted (s: distance from the wall; the sloshing modes have d eta/dx = 0 at a wall), the "
       "tilt at the wall added back; analytic: Veletsos at the wall. Roof force: max upward SPH force "
       "on "
-      "the roof over every time step (kN). Cells marked (!) are not resolved at this dx (footnotes); their "
+      "the roof over every time step (kN). Cells marked (!) are not resolved at this dx, or liquid left the "
+      "tank in that case (footnotes); their "
       "numbers are kept beside the flag.\n\n",
       probe_where(st));
   md << "| fill | motion |";

@@ -54,6 +54,11 @@ WorkEstimate heavy_work(const Study& st, const TaskGraph& g);
 /// water surface and push on it from t = 0.
 std::string resolution_limit(double freeboard, double h, double dx);
 
+/// Why a case's numbers are not to be trusted because liquid left the tank for a time ("3 liquid particles
+/// beyond the tank's inner surface at times ..."), or "" when none did: `outside_max` is the largest count of
+/// health.csv's `outside` over the run (docs/solver.md section 3, must stay 0).
+std::string containment_limit(double outside_max);
+
 /// What the stages would reject, checked before anything runs (and by --dry-run). Motions: each record
 /// reads, the filter suits its sampling, every spectrum period lies in the record's range, the window
 /// starts inside it. SPH: every case's and free-decay run's solver configuration. Errors name the study

@@ -102,6 +102,14 @@ std::string resolution_notes(const Study& s) {
   return n;
 }
 
+std::string containment_limit(double outside_max) {
+  if (!(outside_max > 0)) return "";
+  return fmt::format(
+      "{:.0f} liquid particles beyond the tank's inner surface at times (the largest count over the run, "
+      "health.csv): the flow was not contained there",
+      outside_max);
+}
+
 std::string resolution_limit(double freeboard, double h, double dx) {
   if (freeboard >= 2 * h) return "";
   return fmt::format("not resolved at dx = {} m: 2h = {:.3f} m > freeboard {:.3f} m", dx, 2 * h, freeboard);
