@@ -94,9 +94,8 @@ std::string damping_paragraph(const std::string& id, const json& u, double analy
       "<p><b>Measured numerical damping</b> ({}): free decay of a {} m first-mode tilt over {} s with these "
       "settings: period {} s against the linear {} s (error {}); damping ratio {} of critical from the "
       "half-cycle peaks of the antisymmetric wall elevation, {} from a damped-sinusoid fit to the base "
-      "shear, "
-      "{} from the same fit to the wall elevation, {} from the decrement of the sloshing energy (all from "
-      "T1/2 on; water: 0.005; the analytic model uses {}).</p>\n",
+      "shear, {} from the same fit to the wall elevation, {} from the decrement of the sloshing energy (all "
+      "from T1/2 on; water: 0.005; the analytic model uses {}).</p>\n",
       html_escape(id), u.value("amplitude_m", 0.0), u.value("duration_s", 0.0), val("period_s", 4),
       val("period_linear_s", 4), err, val("damping_ratio", 4), val("damping_shear_fit", 4),
       val("damping_eta_fit", 4), val("damping_energy", 4), analytic_damping);

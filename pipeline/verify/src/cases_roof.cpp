@@ -2,8 +2,9 @@
 // D = 2.85 m (freeboard 0.15 m), Kobe KJMA 000 at 0.6 g over its strong-motion window, at dx 0.1 and 0.07 m,
 // one case per formulation. There is no reference for the impact: the rows report the roof-force peak, the
 // largest impulse of one impact and the impulse over the window at both resolutions (the finer against the
-// coarser), so the note and verify.html show how far the impact is from converged. Mass and containment
-// are checked as in every run. Full level only (the paper formulation at dx 0.07 is about an hour).
+// coarser), so that verify.html shows how far the impact is from converged. Mass and containment
+// are checked as in every run. Full level only: on 2 cores the accurate runs take 14 and 90 min, the paper
+// formulation about 2.5 times as long.
 #include <cmath>
 
 #include <fmt/format.h>
