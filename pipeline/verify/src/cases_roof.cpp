@@ -23,7 +23,7 @@ using sph::series;
 
 constexpr const char* kRecord = "records/kobe_1995_KJMA_000.AT2";
 constexpr double kPga = 0.6;            ///< g, the study's scaling
-constexpr double kImpactWindow = 0.05;  ///< s, the study's "one impact" window (docs/solver.md §4, Table 3)
+constexpr double kImpactWindow = 0.05;  ///< s, the study's "one impact" window (docs/solver.md §3, Table 3)
 const std::vector<double> kDx = {0.1, 0.07};
 
 /// The record from 1 s before 5 % to 95 % Arias intensity (the study's strong-motion window,
