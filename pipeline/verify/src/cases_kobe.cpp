@@ -13,8 +13,6 @@
 #include "slosh/analytic/modal.hpp"
 #include "slosh/common/units.hpp"
 #include "slosh/solver/config_fields.hpp"
-#include "slosh/spectra/processing.hpp"
-#include "slosh/spectra/record.hpp"
 #include "sph_common.hpp"
 
 namespace slosh::pipeline::verify {
@@ -22,7 +20,7 @@ namespace {
 
 using sph::series;
 
-constexpr const char* kRecord = "records/kobe_1995_KJMA_000.AT2";
+constexpr const char* kRecord = sph::kKobeRecord;
 
 struct KobeSpec {
   std::string tank = "box:L=3,B=3,H=3";  ///< the study's rectangular tank at 67 %
@@ -94,15 +92,10 @@ Case kobe_case(const std::string& cid, const KobeSpec& k, const std::filesystem:
   const std::string id = fmt::format("{}-kobe-dx{}", sph::geometry_name(cfg), id_number(k.dx)) +
                          (k.pga_g == 0.05 ? "" : fmt::format("-pga{}", id_number(k.pga_g))) +
                          (k.formulation == "paper" ? "" : "-" + k.formulation);
-  // The record is read when the catalogue is built only if it exists (else the case is skipped).
-  const auto path = shared / kRecord;
-  TimeSeries ag;
-  if (std::filesystem::exists(path)) {
-    ag = spectra::read_record(path).accel;
-    spectra::scale_to_pga(ag, k.pga_g * kGravity);
+  const auto ag = sph::kobe_record(shared, k.pga_g).value_or(TimeSeries{});
+  if (!ag.values.empty())
     cfg.excitation =
         solver::Excitation::from_record(ag, fmt::format("kobe_1995_KJMA_000.AT2 scaled to {} g", k.pga_g));
-  }
   // The 3D runs are long (the accurate one 97 min on two cores at dx 0.1 m, shared with a CI run): all
   // threads, after the rest.
   c.sims = {{id, cfg, k.dim == 3}};

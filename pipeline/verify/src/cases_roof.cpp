@@ -12,8 +12,6 @@
 #include "slosh/common/units.hpp"
 #include "slosh/solver/config_fields.hpp"
 #include "slosh/spectra/metrics.hpp"
-#include "slosh/spectra/processing.hpp"
-#include "slosh/spectra/record.hpp"
 #include "sph_common.hpp"
 
 namespace slosh::pipeline::verify {
@@ -21,7 +19,7 @@ namespace {
 
 using sph::series;
 
-constexpr const char* kRecord = "records/kobe_1995_KJMA_000.AT2";
+constexpr const char* kRecord = sph::kKobeRecord;
 constexpr double kPga = 0.6;            ///< g, the study's scaling
 constexpr double kImpactWindow = 0.05;  ///< s, the study's "one impact" window (docs/solver.md §3, Table 3)
 const std::vector<double> kDx = {0.1, 0.07};
@@ -102,13 +100,10 @@ Case roof_case(const std::string& formulation, const std::filesystem::path& shar
                   kPga, kDx[0], kDx[1], formulation);
   c.shared_files = {kRecord};
   c.settings = {{"record", kRecord}, {"pga_g", kPga}, {"dx_m", kDx}, {"formulation", formulation}};
-  const auto path = shared / kRecord;
   auto ex = solver::Excitation::none();
   double duration = 10.0;  // without the record the case is skipped and never runs
-  if (std::filesystem::exists(path)) {
-    auto ag = spectra::read_record(path).accel;
-    spectra::scale_to_pga(ag, kPga * kGravity);
-    const auto w = strong_motion(ag);
+  if (const auto ag = sph::kobe_record(shared, kPga)) {
+    const auto w = strong_motion(*ag);
     duration = w.duration();
     ex = solver::Excitation::from_record(
         w, fmt::format("kobe_1995_KJMA_000.AT2 scaled to {} g, 1 s before 5 % to 95 % Arias", kPga));

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "slosh/common/units.hpp"
+#include "slosh/spectra/processing.hpp"
+#include "slosh/spectra/record.hpp"
 
 namespace slosh::pipeline::verify::sph {
 
@@ -57,6 +59,14 @@ void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& lab
   rows.push_back(abs_row(label + ": particles outside the tank (max over the run)",
                          run.health.outside.empty() ? kNaN : outside, 0.0, 0.0, "",
                          "docs/solver.md §6 test 3 (none leaves)"));
+}
+
+std::optional<TimeSeries> kobe_record(const std::filesystem::path& shared, double pga_g) {
+  const auto path = shared / kKobeRecord;
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  auto ag = spectra::read_record(path).accel;
+  spectra::scale_to_pga(ag, pga_g * kGravity);
+  return ag;
 }
 
 plot::Series series(std::string label, std::vector<double> x, std::vector<double> y, std::string style) {

@@ -1,6 +1,8 @@
 #pragma once
 // Shared pieces of the SPH cases: configurations, the linear first-mode period (own closed form), and the
 // rows every run contributes (mass conservation, particles kept).
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +42,13 @@ std::string sim_id(const solver::SimulationConfig& c, const std::string& kind);
 
 /// Mass conservation and particles kept inside (docs/solver.md §3 health, §6 test 3).
 void mass_rows(const SimRun& run, std::vector<Row>& rows, const std::string& label);
+
+/// The real record of the strong-motion cases (Kobe KJMA 000), relative to the shared folder.
+inline constexpr const char* kKobeRecord = "records/kobe_1995_KJMA_000.AT2";
+
+/// That record scaled to `pga_g` (g), or nullopt when the shared folder lacks it (the case is then skipped;
+/// the record is read when the catalogue is built only if it exists).
+std::optional<TimeSeries> kobe_record(const std::filesystem::path& shared, double pga_g);
 
 plot::Series series(std::string label, std::vector<double> x, std::vector<double> y,
                     std::string style = "lines");
