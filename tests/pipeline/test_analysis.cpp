@@ -114,6 +114,10 @@ TEST_CASE("max_window_sum: the running sum against every window summed afresh") 
     CHECK(an::max_window_sum(v, k) == doctest::Approx(brute).epsilon(1e-14));
   }
   CHECK(an::max_window_sum({-1, -2}, 1) == 0.0);
+  // The impact window in output intervals: nearest whole number, at least one.
+  CHECK(an::whole_intervals(0.05, 0.01) == 5);
+  CHECK(an::whole_intervals(0.05, 0.02) == 3);  // 2.5 rounds away from zero
+  CHECK(an::whole_intervals(0.05, 0.2) == 1);
 }
 
 TEST_CASE("id_matches: a glob with * or ?, else a substring") {

@@ -52,6 +52,10 @@ double max_window_sum(const std::vector<double>& v, std::size_t k) {
   return best;
 }
 
+std::size_t whole_intervals(double window, double dt) {
+  return static_cast<std::size_t>(std::max(1L, std::lround(window / dt)));
+}
+
 std::vector<double> interp(const std::vector<double>& t, const std::vector<double>& y,
                            const std::vector<double>& at) {
   if (t.empty()) return std::vector<double>(at.size(), kNaN);

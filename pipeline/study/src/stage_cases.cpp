@@ -251,7 +251,7 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
   const double roof_max = max_of({"roof_force_peak_N"});
   // The largest impulse of the roof over any window of about 0.05 s (whole output intervals).
   const double out_dt = st.solver.config.output_dt;
-  const auto k_int = static_cast<std::size_t>(std::max(1L, std::lround(0.05 / out_dt)));
+  const auto k_int = analysis::whole_intervals(0.05, out_dt);
   const double impulse = analysis::max_window_sum(sp.col("roof_impulse_Ns"), k_int);
   const double r_pos = analysis::pearson(s_pos, a_pos), r_neg = analysis::pearson(s_neg, a_neg);
   const double freeboard = sph.at("freeboard_m").get<double>(), h = sph.at("h_m").get<double>();

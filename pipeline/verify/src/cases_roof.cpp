@@ -42,9 +42,8 @@ struct RoofMeasure {
 RoofMeasure measure(const SimRun& r) {
   RoofMeasure m;
   for (double v : r.probes.roof_peak) m.peak_kN = std::max(m.peak_kN, v / 1000);
-  const double out_dt = r.config.output_dt;
-  const auto k = static_cast<std::size_t>(std::max(1L, std::lround(kImpactWindow / out_dt)));
-  m.impact_Ns = analysis::max_window_sum(r.probes.roof_impulse, k);
+  m.impact_Ns = analysis::max_window_sum(r.probes.roof_impulse,
+                                         analysis::whole_intervals(kImpactWindow, r.config.output_dt));
   for (double v : r.probes.roof_impulse) m.window_Ns += v;
   return m;
 }

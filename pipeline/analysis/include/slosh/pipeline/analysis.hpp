@@ -49,6 +49,10 @@ double max_abs(const std::vector<double>& v);
 /// impact from per-interval impulses).
 double max_window_sum(const std::vector<double>& v, std::size_t k);
 
+/// The whole number of intervals of `dt` nearest to `window`, at least 1 (an impact window in output
+/// intervals).
+std::size_t whole_intervals(double window, double dt);
+
 /// Pearson correlation coefficient of the first min(|a|, |b|) samples (gsl_stats_correlation); NaN when
 /// undefined (fewer than 2 samples or a constant series).
 double pearson(const std::vector<double>& a, const std::vector<double>& b);
