@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #endif
@@ -49,8 +50,11 @@ struct Params {
   double delta_hc0 = 0.0;  ///< delta h c0 (Molteni & Colagrossi 2009), 0 = off
   double xsph = 0.0;
   double xsph_pair = 1.0;  ///< factor on a pair's XSPH term: 0 for liquid-wall pairs with free-slip walls
-  double tensile = 0.0;    ///< 1 = Monaghan (2000) tensile correction on
-  double inv_wdp = 0.0;    ///< 1 / W(dp), dp = h / 1.5
+  /// Floor of a pair's pressure term P_a/rho_a^2 + P_b/rho_b^2: 0 for liquid-wall pairs with Adami walls (a
+  /// wall pushes, never pulls), -inf otherwise.
+  double pp_min = -std::numeric_limits<double>::infinity();
+  double tensile = 0.0;  ///< 1 = Monaghan (2000) tensile correction on
+  double inv_wdp = 0.0;  ///< 1 / W(dp), dp = h / 1.5
   double cfl = 0.2;
   bool local_c = true;
   bool symplectic = false;
@@ -75,6 +79,9 @@ struct Params {
     w.alpha *= wall_visc, w.nu4 *= wall_visc;
     w.mass = mass_b;
     if (adami) w.xsph_pair = 0.0;  // free slip: no XSPH smoothing towards the wall's zero velocity
+    // Liquid in tension (after a roof impact) would otherwise be pulled through the wall, whose own pressure
+    // is floored at 0 (walls.cpp): a rigid wall can only push (docs/solver.md section 8).
+    if (adami) w.pp_min = 0.0;
     return w;
   }
   /// The same pair seen from the boundary particle (its density rate; the force on it is mass_b times its
@@ -421,7 +428,7 @@ inline double tensile_r(double p_rho2) { return p_rho2 > 0.0 ? 0.01 * p_rho2 : -
 /// The run constants the rate op needs, in its arithmetic type.
 template <class T>
 struct PairConsts {
-  T mass, h, eta2, alpha, nu4, tensile, inv_wdp, xsph_pair;
+  T mass, h, eta2, alpha, nu4, tensile, inv_wdp, xsph_pair, pp_min;
   explicit PairConsts(const Params& p)
       : mass(T(p.mass)),
         h(T(p.h)),
@@ -430,7 +437,8 @@ struct PairConsts {
         nu4(T(p.nu4)),
         tensile(T(p.tensile)),
         inv_wdp(T(p.inv_wdp)),
-        xsph_pair(T(p.xsph_pair)) {}
+        xsph_pair(T(p.xsph_pair)),
+        pp_min(T(p.pp_min)) {}
 };
 
 /// Rates of particle a (liquid, or boundary with va = 0): continuity, momentum, XSPH, thermal energy and the
@@ -509,7 +517,9 @@ struct RateOp {
     const T pi = vr < T(0) ? pi_raw : T(0);
     const T fw = W * p.inv_wdp, f2 = fw * fw;
     const T tens = p.tensile * f2 * f2 * (ra + (p_rho2_b > T(0) ? T(0.01) * p_rho2_b : T(-0.2) * p_rho2_b));
-    const T pp = p_rho2_a + p_rho2_b;
+    T pp = p_rho2_a + p_rho2_b;
+    // The floor (wall pairs only) is left out of the liquid pairs' half stencil, the hot loop.
+    if constexpr (!(Moving && Scatter)) pp = pp > p.pp_min ? pp : p.pp_min;
     const T mF = m * F;
     const T coef = mF * (pp + pi + tens);
     const T lam = General ? p.nu4 * mF * r2 * inv_rsum * inv_r2e : T(0);

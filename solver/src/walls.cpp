@@ -13,7 +13,8 @@
 // closer to the wall particle than dx, i.e. past its place in front of the wall (a liquid particle there is
 // dx from the first wall layer), so that flow along the wall is not damped. Where the liquid's pressure is
 // small, at the contact line, the extrapolated pressure alone does not stop liquid that the frame's
-// acceleration presses against the wall.
+// acceleration presses against the wall. Nor can the wall pull: its pairs' pressure term is floored at 0
+// (Params::pp_min), so that liquid in tension beside it is not drawn through it.
 #include <algorithm>
 #include <cmath>
 

@@ -1,8 +1,8 @@
 // The pieces of the accurate formulation (docs/solver.md section 8), each against a reference that does not
 // come from the code under test: the named formulation's settings and their precedence, the Adami wall
 // pressure against a brute-force evaluation of its formula and against hydrostatics, the Fourtakas term on
-// a hydrostatic density field, the wall layers liquid can reach (against a run with one more), and the
-// resonant pulse's excitation.
+// a hydrostatic density field, the wall layers liquid can reach (against a run with one more), the resonant
+// pulse's excitation, and the sign of the wall's pressure force on liquid in tension.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -259,4 +259,32 @@ TEST_CASE("accurate: a resonant pulse is a0 sin(2 pi f t) for its cycles, then n
   for (const char* bad : {"harmonic:a0=0.1g,f=0.5,cycles=0", "harmonic:a0=0.1g,f=0.5,cycles=two",
                           "harmonic:a0=0.1g,f=0.5,cycles=-1", "harmonic:a0=0.1g,f=0.5,cycle=2"})
     CHECK_THROWS_AS(Excitation::parse(bad), slosh::InputError);
+}
+
+TEST_CASE("accurate: an Adami wall pushes liquid away but never pulls it in, however low its pressure") {
+  // Liquid particle a in tension (P < 0, as after a roof impact) dx/2 from a wall particle b at rho0, P = 0
+  // (the wall's pressure is floored at 0, walls.cpp). The pair's acceleration of a along r_ab = x_a - x_b
+  // (away from the wall) is -m F (P_a/rho_a^2 + P_b/rho_b^2) |r_ab| with F = W'(r)/r < 0: attraction when
+  // the sum is negative. A rigid wall cannot pull, so Adami walls floor the sum at 0; the dynamic boundary
+  // (the paper's, unchanged) keeps it.
+  auto push = [](const std::string& boundary, double pa) {
+    SimulationConfig c;
+    c.dim = 2;
+    c.kernel = "wendland-c2";
+    c.boundary = boundary;
+    c.viscosity_wall_factor = 0.0;
+    const detail::Sim<2> s(c, false);
+    detail::RateOp<2, KernelKind::WendlandC2, double, true> op{
+        detail::PairConsts<double>(s.p.wall_pairs()), s.ker, {}};
+    op.rhoa = s.p.rho0, op.p_rho2_a = pa / (s.p.rho0 * s.p.rho0);
+    typename decltype(op)::Acc acc{};
+    const double vb[2] = {0, 0}, r = 0.5 * c.dx;
+    op.math<false>(acc, 0, true, detail::Rab<2>{r, 0.0, 0.0}, r * r, vb, s.p.rho0, 0.0, 0.0);
+    return acc.acc[0][0];  // along +x: away from the wall particle
+  };
+  CHECK(push("dynamic", -2000.0) < 0.0);                    // pulled towards b
+  CHECK(push("adami", -2000.0) == 0.0);                     // not pulled
+  CHECK(push("adami", 2000.0) > 0.0);                       // pushed away
+  CHECK(push("adami", 2000.0) == push("dynamic", 2000.0));  // as before when the sum is positive
+  CHECK(push("adami", 2000.0) == -push("dynamic", -2000.0));
 }
