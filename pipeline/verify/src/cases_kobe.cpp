@@ -5,7 +5,8 @@
 //   §5), 2D, paper formulation;
 // - at the study's 0.6 g on the accurate formulation (docs/solver.md §8), 2D at dx 0.05 m (quick) and the 3D
 //   box at dx 0.1 m (full): correlation >= 0.85 over 0-14 s of motion (DualSPHysics with the paper's
-//   settings on the same input: 0.49); the paper formulation's 3D run beside it is reported, not checked.
+//   settings on the same input: 0.49); the paper formulation's 3D run beside it reports its correlation
+//   unchecked; its mass and containment rows are checked like every run's.
 #include <cmath>
 
 #include <fmt/format.h>
