@@ -249,9 +249,9 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
   const double sph_max = max_of({"eta_pos_m", "eta_neg_m"});
   const double sph_wall_max = max_of({"eta_wall_pos_m", "eta_wall_neg_m"});
   const double roof_max = max_of({"roof_force_peak_N"});
-  // The largest impulse of the roof over any window of about 0.05 s (whole output intervals).
+  // The largest impulse of the roof over any window of one impact (whole output intervals).
   const double out_dt = st.solver.config.output_dt;
-  const auto k_int = analysis::whole_intervals(0.05, out_dt);
+  const auto k_int = analysis::whole_intervals(analysis::kImpactWindow, out_dt);
   const double impulse = analysis::max_window_sum(sp.col("roof_impulse_Ns"), k_int);
   const double r_pos = analysis::pearson(s_pos, a_pos), r_neg = analysis::pearson(s_neg, a_neg);
   const double freeboard = sph.at("freeboard_m").get<double>(), h = sph.at("h_m").get<double>();

@@ -20,8 +20,8 @@ namespace {
 using sph::series;
 
 constexpr const char* kRecord = sph::kKobeRecord;
-constexpr double kPga = 0.6;            ///< g, the study's scaling
-constexpr double kImpactWindow = 0.05;  ///< s, the study's "one impact" window (docs/solver.md §3, Table 3)
+constexpr double kPga = 0.6;    ///< g, the study's scaling
+using analysis::kImpactWindow;  // s, the study's "one impact" window (Table 3)
 const std::vector<double> kDx = {0.1, 0.07};
 
 /// The record from 1 s before 5 % to 95 % Arias intensity (the study's strong-motion window,

@@ -49,6 +49,10 @@ double max_abs(const std::vector<double>& v);
 /// impact from per-interval impulses).
 double max_window_sum(const std::vector<double>& v, std::size_t k);
 
+/// The duration of "one impact" on the roof, s: Table 3's largest roof impulse and the verify roof case
+/// sum the impulse over any window this long (docs/solver.md section 3).
+inline constexpr double kImpactWindow = 0.05;
+
 /// The whole number of intervals of `dt` nearest to `window`, at least 1 (an impact window in output
 /// intervals).
 std::size_t whole_intervals(double window, double dt);
