@@ -43,10 +43,11 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       // 2h, 3 at h = 1.59 dx. A fourth (3.5 dx) is within 2h only of liquid 0.32 dx past the surface.
       {"boundary_layers", fmt::format("{}", static_cast<int>(std::ceil(2.0 * h_dx - 0.5 - 1e-9)))},
       // Liquid pressed against a wall by the frame's acceleration at the contact line, where its pressure is
-      // small, crosses the wall surface without it. 16: of 1, 4 and 16 the smallest that kept Kobe at 0.6 g
-      // inside in 2D and 3D (4 did in 2D; in 3D one particle was 0.09 dx past the wall surface for 0.2 s),
-      // with the pulse's period and damping as without it (docs/solver.md section 8).
-      {"wall_impedance", "16"},
+      // small, crosses the wall surface without it. 64: of 1, 4, 16, 32 and 64 the smallest that kept Kobe
+      // at 0.6 g inside in 2D and 3D (16 did; 4 did in 2D only) and the thin layers under the roof impact at
+      // 95 % fill (dx 0.1 m: up to 5 particles out at 16, 1 at 32); the pulse's period as without it, its
+      // damping at most 0.1 % of critical higher at L/dx 15 (docs/solver.md section 8).
+      {"wall_impedance", "64"},
   };
 }
 

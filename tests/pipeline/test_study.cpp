@@ -107,7 +107,7 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
     CHECK(q.alpha == 0.01);
     CHECK(q.delta == 0.1);
     CHECK(q.density_diffusion == "fourtakas");
-    CHECK(q.wall_impedance == 16.0);
+    CHECK(q.wall_impedance == 64.0);
   }
   s = parse_study_text(kMinimal, "s.toml", {.preset = "paper-accurate"});
   CHECK(s.solver.config.boundary == "adami");

@@ -31,7 +31,7 @@ TEST_CASE("accurate: the named formulation sets its fields, except those given e
   CHECK(c.coefsound == 15.0);
   CHECK(c.coefh == 0.92);           // the paper's h = 1.59 dx in 3D
   CHECK(c.boundary_layers == 3);    // ceil(2h/dx - 1/2): the layers liquid on the wall surface reaches
-  CHECK(c.wall_impedance == 16.0);  // on the approach of liquid closer than dx to a wall particle
+  CHECK(c.wall_impedance == 64.0);  // on the approach of liquid closer than dx to a wall particle
   CHECK(std::none_of(applied.begin(), applied.end(), [](const auto& s) { return s.field == "alpha"; }));
   c.validate();
   SimulationConfig d;
@@ -128,8 +128,8 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
     s.wall_state(ag);
     double worst = 0;
     wet = 0;
-    // beta rho0 c0 with beta = 16 and c0 = 15 sqrt(g D) (docs/solver.md section 8)
-    CHECK(s.p.wall_z == doctest::Approx(16 * 1000.0 * 15.0 * std::sqrt(9.81 * c.fill)).epsilon(1e-12));
+    // beta rho0 c0 with beta = 64 and c0 = 15 sqrt(g D) (docs/solver.md section 8)
+    CHECK(s.p.wall_z == doctest::Approx(64 * 1000.0 * 15.0 * std::sqrt(9.81 * c.fill)).epsilon(1e-12));
     std::size_t approached = 0;
     for (std::size_t k = 0; k < s.bd.n; ++k) {
       const auto [extrapolated, acoustic, acoustic_scale] = adami_brute(s, k, ag);

@@ -320,7 +320,8 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
   // sqrt(gD)): full level, where they fail (measured 0.04-0.055 sqrt(gD) at dx 0.1 m in the first second,
-  // then a sustained 0.011 that a damped settling phase does not remove; bottom pressure +0.9 to +1.2 %).
+  // then a sustained 0.011, a 3D circulation that grows even under a damped settling; bottom pressure +0.9
+  // to +1.3 %).
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
     cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));
