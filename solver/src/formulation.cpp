@@ -46,7 +46,7 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       // small, crosses the wall surface without it. 64: of 1, 4, 16, 32 and 64 the smallest that kept Kobe
       // at 0.6 g inside in 2D and 3D (16 did; 4 did in 2D only) and the thin layers under the roof impact at
       // 95 % fill (dx 0.1 m: up to 5 particles out at 16, 1 at 32); the pulse's period as without it, its
-      // damping at most 0.1 % of critical higher at L/dx 15 (docs/solver.md section 8).
+      // damping about 0.1 % of critical higher at L/dx 15 (docs/solver.md section 8).
       {"wall_impedance", "64"},
   };
 }
