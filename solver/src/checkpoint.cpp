@@ -10,7 +10,7 @@
 namespace slosh::solver::detail {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '2'};
+constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '3'};
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -51,6 +51,9 @@ void save_checkpoint(const std::filesystem::path& path, const Sim<D>& s, const B
         o.write(fingerprint.data(), static_cast<std::streamsize>(fingerprint.size()));
         put(o, s.t), put(o, s.dt), put(o, s.step), put(o, s.thermal), put(o, s.bad_since);
         put(o, s.roof_window), put(o, s.shear_window);
+        const Relaxation& rx = s.relaxation;
+        put(o, std::uint8_t{rx.applied}), put(o, std::uint8_t{rx.converged}), put(o, rx.iterations);
+        put(o, rx.residual);
         put(o, bk);
         put(o, static_cast<std::uint64_t>(s.f.n)), put(o, static_cast<std::uint64_t>(s.bd.n));
         for (int d = 0; d < D; ++d) put_array(o, s.f.x[d], s.f.n), put_array(o, s.f.v[d], s.f.n);
@@ -89,6 +92,8 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
   s.t = r.get<double>(), s.dt = r.get<double>(), s.step = r.get<std::uint64_t>();
   s.thermal = r.get<double>(), s.bad_since = r.get<double>();
   s.roof_window = r.get<ForceWindow>(), s.shear_window = r.get<ForceWindow>();
+  s.relaxation.applied = r.get<std::uint8_t>() != 0, s.relaxation.converged = r.get<std::uint8_t>() != 0;
+  s.relaxation.iterations = r.get<int>(), s.relaxation.residual = r.get<double>();
   bk = r.get<Bookkeeping>();
   const auto nf = r.get<std::uint64_t>(), nb = r.get<std::uint64_t>();
   if (nf != s.f.n || nb != s.bd.n)

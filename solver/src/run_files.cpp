@@ -200,6 +200,13 @@ void RunFiles::write_run_json(const Sim<D>& sim, const RunSummary& s, const std:
   j["resumed"] = s.resumed;
   j["memory_bytes"] = sim.memory_bytes();
   j["thermal_energy_J"] = sim.thermal;
+  const Relaxation& rx = sim.relaxation;
+  j["packing"] = {{"relaxed", rx.applied}};
+  if (rx.applied)
+    j["packing"].update({{"iterations", rx.iterations},
+                         {"residual_m_s2", rx.residual},
+                         {"converged", rx.converged},
+                         {"tolerance_m_s2", kRelaxTolerance * sim.p.g}});
   j["peaks"] = {{"eta_max_m", s.eta_max_m},
                 {"eta_abs_max_m", s.eta_abs_max_m},
                 {"eta_wall_max_m", s.eta_wall_max_m},

@@ -84,17 +84,13 @@ void Sim<D>::place() {
   bd.resize(nb);
   // Hydrostatic density: Tait inverted at P = rho0 g (depth - z) (docs/solver.md section 1); with an initial
   // tilt the depth is the local surface height of the column.
-  auto hydro_rho = [&](double head) {
-    const double P = head > 0.0 ? p.rho0 * p.g * head : 0.0;
-    return p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
-  };
   std::size_t i = 0, k = 0;
   place_particles<D>(
       cfg, model,
       [&](const Vec<D>& x) {
         for (int d = 0; d < D; ++d) f.x[d][i] = x[d];
         const double surface = model.depth + initial_eta(model, cfg.initial_tilt, x[0], D == 3 ? x[1] : 0.0);
-        f.rho[i] = hydro_rho(surface - x[D - 1]);
+        f.rho[i] = hydrostatic_rho(surface - x[D - 1]);
         f.id[i] = static_cast<std::uint32_t>(i);
         if (cfg.track_displacement)
           for (int d = 0; d < D; ++d) f.xi[d][i] = x[d];
@@ -102,7 +98,7 @@ void Sim<D>::place() {
       },
       [&](const Vec<D>& x, std::uint8_t type) {
         for (int d = 0; d < D; ++d) bd.x[d][k] = x[d];
-        bd.rho[k] = std::max(p.rho0, hydro_rho(model.depth - x[D - 1]));
+        bd.rho[k] = std::max(p.rho0, hydrostatic_rho(model.depth - x[D - 1]));
         bd.type[k] = type;
         bd.id[k] = static_cast<std::uint32_t>(k);
         ++k;

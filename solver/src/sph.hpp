@@ -93,6 +93,17 @@ template <int D, class P, class Op, class Acc>
 /// from 3 s on); at 10 its period and damping are the predictor-corrector's to 1e-4 (sph.box3d.pulse-verlet).
 inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
+/// The relaxed packing (relax.cpp) stops when no liquid acceleration exceeds this many g, or after
+/// kRelaxMaxIterations rate evaluations (run.json records which).
+inline constexpr double kRelaxTolerance = 2e-5;
+inline constexpr int kRelaxMaxIterations = 20000;
+
+/// What the relaxed packing did (relax.cpp; run.json "packing").
+struct Relaxation {
+  bool applied = false, converged = false;
+  int iterations = 0;     ///< rate evaluations
+  double residual = 0.0;  ///< the largest liquid acceleration left, m/s^2
+};
 
 Params make_params(const SimulationConfig& c, const TankModel& m);
 
@@ -107,6 +118,7 @@ class Sim {
   double thermal = 0.0;     ///< integrated thermal energy of the liquid (diagnostic), J (J/m in 2D)
   double bad_since = -1.0;  ///< time since which some density is outside [0.9, 1.1] rho0, -1 if none
   ForceWindow roof_window, shear_window;  ///< since the last probe row (RunFiles resets them)
+  Relaxation relaxation;                  ///< of the initial packing (checkpointed with the state)
 
   SimulationConfig cfg;
   TankModel model;
@@ -137,6 +149,11 @@ class Sim {
   void wall_state(double ag);
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
+  /// The relaxed packing (relax.cpp): moves the liquid to where the forces vanish under the hydrostatic
+  /// load, then sets the state at t = 0 (at rest, hydrostatic densities).
+  void relax();
+  /// Tait inverted at the hydrostatic pressure rho0 g head (0 above the surface), kg/m^3.
+  double hydrostatic_rho(double head) const;
   /// Shepard filter of the liquid densities (docs/solver.md section 1).
   void shepard();
   /// The CFL time step from the last evaluation.

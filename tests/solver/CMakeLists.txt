@@ -5,7 +5,7 @@
 # lists them as Skipped; run one with `solver_validation --no-skip -tc='NAME'`.
 slosh_add_test(solver_unit SOURCES test_kernel.cpp test_neighbours.cpp test_geometry.cpp test_determinism.cpp
                test_options.cpp test_placement.cpp test_wall_forces.cpp test_accurate.cpp
-               test_bad_config.cpp test_half_stencil.cpp
+               test_bad_config.cpp test_half_stencil.cpp test_packing.cpp
                LIBS slosh::solver slosh::pipeline_analysis LABEL unit)
 target_include_directories(solver_unit PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
 slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp test_precision.cpp

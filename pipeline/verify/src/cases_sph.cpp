@@ -83,6 +83,12 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
     out.rows.push_back(info_row("max particle displacement / dx over " + over + " (ring packing relaxes)",
                                 disp / r.config.dx, 0.1, "",
                                 "docs/solver.md §6 test 3's 0.1 dx, reported for the ring packing"));
+  if (const auto& pk = r.run_json.at("packing"); pk.at("relaxed").get<bool>())
+    out.rows.push_back(
+        info_row(fmt::format("relaxed packing: largest liquid acceleration left after {} iterations / g",
+                             pk.at("iterations").get<int>()),
+                 pk.at("residual_m_s2").get<double>() / g, pk.at("tolerance_m_s2").get<double>() / g, "",
+                 "the packing's stopping bound (solver/src/sph.hpp kRelaxTolerance), reported"));
   sph::mass_rows(r, out.rows, "at rest");
   auto& p = out.figure.emplace().panels.emplace_back();
   out.figure->title =
@@ -102,28 +108,29 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
 
 /// `formulation` "accurate": that set (its kernel), 10 s (docs/solver.md §8); otherwise `kernel`, 2 s.
 Case rest_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx,
-               const std::string& kernel = "cubic-spline", const std::string& formulation = "paper") {
+               const std::string& kernel = "cubic-spline", const std::string& formulation = "paper",
+               const std::string& packing = "lattice") {
   const bool accurate = formulation == "accurate";
   auto cfg = config(tank, fill, dim, dx, accurate ? 10.0 : 2.0);
   cfg.kernel = kernel;
   cfg.formulation = formulation;
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
+  cfg.packing = packing;
   cfg.track_displacement = true;
   cfg.pressure_times = {cfg.duration};
-  const std::string id = sim_id(cfg, "rest") + (accurate ? "-accurate" : "");
+  const bool relaxed = packing == "relaxed";
+  const std::string id = sim_id(cfg, "rest") + (accurate ? "-accurate" : "") + (relaxed ? "-relaxed" : "");
   Case c;
   c.id = cid;
   c.group = "sph";
-  c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}", dim, tank, dx,
-                        accurate ? ", accurate formulation, 10 s" : "");
+  c.title =
+      fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}{}", dim, tank, dx,
+                  accurate ? ", accurate formulation, 10 s" : "", relaxed ? ", relaxed initial packing" : "");
   c.sims = {{id, cfg}};
-  c.settings = {{"tank", tank},
-                {"fill_m", fill},
-                {"dim", dim},
-                {"dx_m", dx},
-                {"kernel", cfg.kernel},
-                {"formulation", formulation},
-                {"duration_s", cfg.duration}};
+  c.settings = {{"tank", tank},         {"fill_m", fill},
+                {"dim", dim},           {"dx_m", dx},
+                {"kernel", cfg.kernel}, {"formulation", formulation},
+                {"packing", packing},   {"duration_s", cfg.duration}};
   c.run = [id](const CaseEnv& env) { return run_rest(env, id); };
   return c;
 }
@@ -319,12 +326,15 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(rest_case("sph.box3d.hydrostatic", box3r, 0.7, 3, 0.1, "wendland-c2"));
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
-  // sqrt(gD)): full level, where they fail (measured 0.04-0.055 sqrt(gD) at dx 0.1 m in the first second,
-  // then a sustained 0.011, a 3D circulation that grows even under a damped settling; bottom pressure +0.9
-  // to +1.3 %).
+  // sqrt(gD)): full level. From the lattice they fail: the free surface and the contact lines are out of
+  // balance there and set the liquid moving at 0.03-0.05 sqrt(gD) in the first second, which the set's small
+  // dissipation does not remove within 10 s. The relaxed packing (not in the set: it doubles the pulse's
+  // damping) starts from a balanced state.
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
     cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));
+    cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed", box3r, 0.7, 3, 0.1, "", "accurate", "relaxed"));
+    cs.push_back(rest_case("sph.cyl3d.hydrostatic-relaxed", cylr, 0.7, 3, 0.1, "", "accurate", "relaxed"));
   }
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-cubic", box3r, 0.7, 3, 0.1, "cubic-spline"));

@@ -128,6 +128,9 @@ struct SimulationConfig {
   /// to 2 dx against the smooth wall that drive a spurious circulation at rest (measured: 5 dx displacement,
   /// 19 mm surface error after 2 s at dx 0.05 m); the rings relax by 0.5 dx.
   std::string cylinder_liquid = "rings";
+  /// Initial liquid arrangement: "lattice" (the paper's) | "relaxed" (moved to rest under its hydrostatic
+  /// load before t = 0, docs/solver.md section 8; only a still surface: with an initial tilt the lattice).
+  std::string packing = "lattice";
 
   // --- execution and output
   int threads = 0;  ///< 0 = all cores

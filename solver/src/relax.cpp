@@ -1,0 +1,91 @@
+// The relaxed initial packing (docs/solver.md section 8): before t = 0 the liquid lattice moves, in a damped
+// pseudo-time, to where the solver's own forces vanish under the hydrostatic load, each particle carrying the
+// hydrostatic density of its height. On the lattice the free surface and the contact lines are not in
+// balance (their truncated kernels: up to 0.17 g at dx 0.1 m); released from it, a still tank moves at
+// 0.015-0.04 sqrt(gD) and, with the accurate formulation's small dissipation, keeps moving for tens of
+// seconds. The continuity density is the summation density plus a constant per particle, so the state that
+// balances the forces at t = 0 stays balanced.
+#include <algorithm>
+#include <cmath>
+
+#include "sph.hpp"
+
+namespace slosh::solver::detail {
+
+namespace {
+
+/// Pseudo-time step in h / sqrt(g D): the forces here are gravity and the pressure of the still liquid (no
+/// acoustic stiffness: the density is a function of height), so the step is not the acoustic CFL's.
+constexpr double kStep = 0.3;
+/// Velocity damping per iteration, exp(-1/kDampSteps): about critical for the lattice's slowest surface
+/// modes at dx 0.1 m (measured: 20 iterations converge in 1e4 where 8 and 60 stall above 1e-3 m/s^2).
+constexpr double kDampSteps = 20.0;
+/// No particle moves more than this fraction of dx in one iteration (the first, from the lattice's
+/// imbalance at the surface, would otherwise move the top layer by several dx).
+constexpr double kMaxMove = 0.05;
+
+}  // namespace
+
+template <int D>
+double Sim<D>::hydrostatic_rho(double head) const {
+  const double P = head > 0.0 ? p.rho0 * p.g * head : 0.0;
+  return p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
+}
+
+template <int D>
+void Sim<D>::relax() {
+  // Residual bound: a force of 2e-5 g moves a still tank by ~2e-4 m/s in 1 s (measured, box 1 x 0.6 m,
+  // D = 0.7 m, dx 0.1 m: the rest state at 1e-3 sqrt(gD) = 2.6e-3 m/s needs below ~1e-3 m/s^2).
+  const double tol = kRelaxTolerance * p.g;
+  const double depth = model.depth;
+  const double step_r = kStep * p.h / std::sqrt(p.g * depth), damp = std::exp(-1.0 / kDampSteps);
+  // The pseudo-velocity lives in v_n: the liquid's own velocity stays 0, so that no velocity-dependent term
+  // (viscosity, the acoustic wall term) acts on the pseudo-time motion and the balance found is the static
+  // one.
+  for (int d = 0; d < D; ++d) {
+    std::fill(f.v[d].begin(), f.v[d].begin() + f.n, 0.0);
+    std::fill(f.v_n[d].begin(), f.v_n[d].begin() + f.n, 0.0);
+  }
+  relaxation = {};
+  for (int it = 0;; ++it) {
+    sort_fluid(true);  // permutes v_n with the positions
+    for (std::size_t i = 0; i < f.n; ++i) f.rho[i] = hydrostatic_rho(depth - f.x[D - 1][i]);
+    equation_of_state();
+    const EvalStats s = evaluate(0.0);
+    relaxation.iterations = it, relaxation.residual = s.max_acc;
+    if (s.max_acc <= tol || it == kRelaxMaxIterations) break;
+    double vmax = 0.0;
+    for (std::size_t i = 0; i < f.n; ++i) {
+      double v2 = 0.0;
+      for (int d = 0; d < D; ++d) {
+        double& u = f.v_n[d][i];
+        u = damp * u + step_r * f.accel(d, i);
+        v2 += u * u;
+      }
+      vmax = std::max(vmax, std::sqrt(v2));
+    }
+    const double lim = kMaxMove * p.dx / step_r;
+    const double scale = vmax > lim ? lim / vmax : 1.0;
+    for (std::size_t i = 0; i < f.n; ++i)
+      for (int d = 0; d < D; ++d) f.x[d][i] += step_r * scale * f.v_n[d][i];
+  }
+  relaxation.applied = true;
+  relaxation.converged = relaxation.residual <= tol;
+  // The state at t = 0: at rest, each particle at the hydrostatic density of its height (the Verlet step's
+  // n - 1 state the same), displacements counted from here.
+  for (std::size_t i = 0; i < f.n; ++i) {
+    f.rho[i] = f.rho_n[i] = hydrostatic_rho(depth - f.x[D - 1][i]);
+    for (int d = 0; d < D; ++d) {
+      f.v[d][i] = f.v_n[d][i] = 0.0;
+      if (cfg.track_displacement) f.xi[d][i] = f.x[d][i];
+    }
+  }
+  sort_fluid(false);
+}
+
+template double Sim<2>::hydrostatic_rho(double) const;
+template double Sim<3>::hydrostatic_rho(double) const;
+template void Sim<2>::relax();
+template void Sim<3>::relax();
+
+}  // namespace slosh::solver::detail
