@@ -20,8 +20,8 @@ std::vector<ConfigField> kernel_and_state_fields() {
        .json = "formulation",
        .help =
            "a named set of the settings below: paper (the SPHysics defaults) | accurate (Adami walls with "
-           "free slip, Fourtakas delta-SPH, Wendland C2 at h = 1.46 dx in 3D and 1.59 dx in 2D, c0 = 15 "
-           "sqrt(gD): docs/solver.md section 8); an option given explicitly overrides its setting",
+           "free slip, Fourtakas delta-SPH, Wendland C2 at h = 1.59 dx, c0 = 15 sqrt(gD): docs/solver.md "
+           "section 8); an option given explicitly overrides its setting",
        .check = one_of({"paper", "accurate"}, "must be 'paper' or 'accurate'"),
        // The set only chooses the other fields' values, which are hashed themselves.
        .affects = Affects::Nothing},
@@ -228,7 +228,8 @@ std::vector<ConfigField> step_fields() {
        .help =
            "initial liquid arrangement: lattice (the paper's) | relaxed (the lattice moved, before t = 0, "
            "to where the forces balance its hydrostatic load; a still surface only: with an initial tilt "
-           "the lattice; docs/solver.md section 8)",
+           "the lattice; it converges where the lattice is stable, in 3D for h = 1.39-1.46 dx: "
+           "docs/solver.md section 8)",
        .check = one_of({"lattice", "relaxed"}, "must be 'lattice' or 'relaxed'")},
   };
 }

@@ -12,18 +12,14 @@ namespace slosh::solver {
 
 namespace {
 
-/// The accurate formulation's h, measured on the resonant pulse in the study's box (docs/solver.md section
-/// 8). 2D: h = 1.59 dx (coefh 1.13; the paper's coefh 0.92 in 3D): Wendland C2 at h = 1.30 dx leaves the
-/// first-mode period 3.6-4.0 % short at every L/dx from 15 to 60; at 1.59 dx it is within 0.3 % at L/dx 30
-/// and 60 (1.50 and 1.70 dx: -0.5 and -0.6 % at L/dx 60). 3D: h = 1.46 dx (coefh 0.8429, about 100
-/// neighbours), inside the window 1.39-1.462 dx where the simple cubic lattice of Wendland C2 is linearly
-/// stable under compression (Morris 1996, J. Comput. Phys. 125:1; test_packing.cpp). At 1.59 dx its
-/// transverse waves grow at up to 3.7/s under the hydrostatic pressure of a 0.7 m deep tank at dx 0.1 m, and
-/// the flow of a tank at rest does not decay. Period at L/dx 15: -1.0 % (box) and -0.1 % (cylinder) at 1.46
-/// dx, -2.3 and -0.9 % at 1.43 dx, +1.7 and +1.3 % at 1.59 dx. The relaxed packing (`packing`) is not in the
-/// set: it meets the rest bound in the box but doubles the pulse's damping (docs/solver.md section 8).
-constexpr double kCoefh2 = 0.92 * 1.7320508075688772 / 1.4142135623730951;
-constexpr double kCoefh3 = 0.8429;
+/// The accurate formulation's h: the paper's coefh 0.92 in 3D (h = 1.59 dx, about 135 neighbours), and the
+/// same h / dx in 2D (coefh 1.13 there; the paper's 0.92 is h = 1.30 dx in 2D). Measured on a 2D resonant
+/// pulse in the study's box (docs/solver.md section 8): Wendland C2 at h = 1.30 dx leaves the first-mode
+/// period 3.6-4.0 % short at every L/dx from 15 to 60; at 1.59 dx it is within 0.3 % at L/dx 30 and 60. In
+/// 3D the simple cubic lattice is linearly stable under compression only for 1.39-1.462 dx (Morris 1996,
+/// J. Comput. Phys. 125:1; test_packing.cpp), so a tank at rest never settles at 1.59 dx; but at 1.46 dx the
+/// 3D pulse's period is -2.5 % at L/dx 30 and -3.1 % at L/dx 20 (1.59 dx: -0.05 % and +0.6 %), so h stays.
+constexpr double kCoefh3 = 0.92;
 
 }  // namespace
 
@@ -31,8 +27,8 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
   if (name == "paper") return {};
   if (name != "accurate")
     throw InputError(fmt::format("formulation: unknown formulation '{}' (paper, accurate)", name));
-  const double coefh = dim == 3 ? kCoefh3 : kCoefh2;
-  const double h_dx = coefh * std::sqrt(static_cast<double>(dim));  // h = coefh sqrt(dim) dx
+  const double h_dx = kCoefh3 * std::sqrt(3.0);  // h = coefh sqrt(dim) dx
+  const double coefh = dim == 3 ? kCoefh3 : h_dx / std::sqrt(static_cast<double>(dim));
   return {
       {"kernel", "wendland-c2"},
       {"coefh", fmt::format("{:.17g}", coefh)},

@@ -29,8 +29,8 @@ TEST_CASE("accurate: the named formulation sets its fields, except those given e
   CHECK(c.xsph == 0.0);
   CHECK(c.shepard_every == 0);
   CHECK(c.coefsound == 15.0);
-  CHECK(c.coefh == 0.8429);         // h = 1.46 dx in 3D (test_packing.cpp)
-  CHECK(c.packing == "lattice");    // the relaxed packing doubles the pulse's damping (test_packing.cpp)
+  CHECK(c.coefh == 0.92);           // the paper's h = 1.59 dx in 3D
+  CHECK(c.packing == "lattice");    // relaxed: an option (docs/solver.md section 8)
   CHECK(c.boundary_layers == 3);    // ceil(2h/dx - 1/2): the layers liquid on the wall surface reaches
   CHECK(c.wall_impedance == 64.0);  // on the approach of liquid closer than dx to a wall particle
   CHECK(std::none_of(applied.begin(), applied.end(), [](const auto& s) { return s.field == "alpha"; }));

@@ -1,4 +1,4 @@
-// The accurate formulation's 3D smoothing length and its relaxed initial packing (docs/solver.md section 8).
+// The linear stability of the simple cubic lattice under compression (docs/solver.md section 8).
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
@@ -67,103 +67,21 @@ double lattice_transverse_min(double h_over_dx, int nk) {
   return worst;
 }
 
-SimulationConfig rest_tank(const std::string& packing) {
-  SimulationConfig c;
-  c.tank = slosh::Tank::parse("box:L=1,B=0.8,H=0.8");
-  c.fill = 0.4;
-  c.dx = 0.1;
-  c.formulation = "accurate";
-  apply_formulation(c, [](std::string_view) { return false; });
-  c.packing = packing;
-  c.validate();
-  return c;
-}
-
-/// Largest liquid speed over `steps` time steps from the state at t = 0, m/s.
-double max_speed(detail::Sim<3>& s, int steps) {
-  double vmax = 0.0;
-  for (int k = 0; k < steps; ++k) {
-    s.advance(s.dt, 0.0, 0.0);
-    s.dt = s.cfl_dt();
-    for (std::size_t i = 0; i < s.f.n; ++i)
-      vmax = std::max(
-          vmax, std::sqrt(s.f.v[0][i] * s.f.v[0][i] + s.f.v[1][i] * s.f.v[1][i] + s.f.v[2][i] * s.f.v[2][i]));
-  }
-  return vmax;
-}
-
 }  // namespace
 
-TEST_CASE("packing: the accurate 3D h lies where the simple cubic lattice is stable under compression") {
+TEST_CASE("packing: the simple cubic lattice is stable under compression only for 1.39 <= h/dx <= 1.462") {
+  // Stable: no negative transverse eigenvalue beyond the k -> 0 round-off (the eigenvalues there are ~1e-6,
+  // the round-off of the sums ~1e-12). The accurate set's 3D h = 1.59 dx (coefh 0.92): -0.019, a growth rate
+  // sqrt(2 (P/rho) 0.019)/dx = 3.7/s at P = rho g 0.35 m and dx = 0.1 m.
   SimulationConfig c;
   c.formulation = "accurate";
   apply_formulation(c, [](std::string_view) { return false; });
-  const double h = c.smoothing_length() / c.dx;
-  CHECK(h == doctest::Approx(1.46).epsilon(1e-3));
-  // Stable: no negative transverse eigenvalue beyond the k -> 0 round-off (the eigenvalues there are
-  // ~1e-5, the round-off of the sums ~1e-12). The paper's h = 1.59 dx: -0.019 (growth rate
-  // sqrt(2 (P/rho) 0.019)/dx = 3.7/s at P = rho g 0.35 m, dx = 0.1 m), the window's ends 1.39 and 1.462.
-  CHECK(lattice_transverse_min(h, 21) > -1e-9);
-  CHECK(lattice_transverse_min(0.92 * std::sqrt(3.0), 21) < -0.01);
+  const double h_set = c.smoothing_length() / c.dx;
+  CHECK(lattice_transverse_min(h_set, 21) < -0.01);
+  for (double h : {1.40, 1.43, 1.46}) {
+    CAPTURE(h);
+    CHECK(lattice_transverse_min(h, 21) > -1e-9);
+  }
   CHECK(lattice_transverse_min(1.38, 21) < -1e-3);
   CHECK(lattice_transverse_min(1.47, 21) < -1e-5);
-}
-
-TEST_CASE("packing: relaxed, the forces balance at t = 0 and a still tank stays still") {
-  const SimulationConfig c = rest_tank("relaxed");
-  detail::Sim<3> lattice(rest_tank("lattice")), relaxed(c);
-  const double mass = relaxed.p.mass * static_cast<double>(relaxed.f.n);
-  relaxed.relax();
-  CAPTURE(relaxed.relaxation.iterations);
-  CAPTURE(relaxed.relaxation.residual);
-  REQUIRE(relaxed.relaxation.applied);
-  CHECK(relaxed.relaxation.converged);
-  CHECK(relaxed.relaxation.iterations < detail::kRelaxMaxIterations);
-  CHECK(relaxed.p.mass * static_cast<double>(relaxed.f.n) == mass);
-  // The state at t = 0: at rest, hydrostatic densities of the new heights, no particle outside the tank.
-  for (std::size_t i = 0; i < relaxed.f.n; ++i) {
-    CHECK(relaxed.f.v[2][i] == 0.0);
-    CHECK(relaxed.f.rho[i] == relaxed.hydrostatic_rho(c.fill - relaxed.f.x[2][i]));
-    CHECK(relaxed.f.x[2][i] > 0.0);
-    CHECK(std::abs(relaxed.f.x[0][i]) < relaxed.model.half_x);
-  }
-  relaxed.equation_of_state();
-  CHECK(relaxed.evaluate(0.0).max_acc <= detail::kRelaxTolerance * c.gravity);
-  // docs/solver.md section 8: a still tank moves at less than 1e-3 sqrt(gD). From the lattice the free
-  // surface's imbalance sets it moving at several times that within the first second.
-  const double bound = 1e-3 * std::sqrt(c.gravity * c.fill);
-  const double v_relaxed = max_speed(relaxed, 1000), v_lattice = max_speed(lattice, 1000);
-  CAPTURE(v_relaxed);
-  CAPTURE(v_lattice);
-  CHECK(relaxed.t > 0.5);
-  CHECK(v_relaxed < bound);
-  CHECK(v_lattice > 3.0 * bound);
-}
-
-TEST_CASE("packing: a relaxed run is the same on 1 and 2 threads, and resumed from its checkpoint") {
-  auto cfg = [](const std::string& name, int threads) {
-    SimulationConfig c = rest_tank("relaxed");
-    c.duration = 0.06, c.output_dt = 0.005, c.checkpoint_minutes = 0, c.threads = threads;
-    c.out_dir = slosh::test::scratch_dir(name);
-    return c;
-  };
-  const auto s1 = run_simulation(cfg("relax-t1", 1)), s2 = run_simulation(cfg("relax-t2", 2));
-  CHECK(slosh::test::file_bytes(s1.probes_csv) == slosh::test::file_bytes(s2.probes_csv));
-  CHECK(slosh::test::file_bytes(s1.health_csv) == slosh::test::file_bytes(s2.health_csv));
-  auto part = cfg("relax-part", 2);
-  std::atomic<bool> cancel{false};
-  const auto si = run_simulation(
-      part, [&](const Progress& p) { cancel = p.steps == s1.steps / 2; }, &cancel);
-  REQUIRE(si.status == RunStatus::Interrupted);
-  part.resume = true;
-  const auto sr = run_simulation(part);
-  CHECK(sr.steps == s1.steps);
-  CHECK(slosh::test::file_bytes(s1.probes_csv) == slosh::test::file_bytes(sr.probes_csv));
-  auto packing = [](const RunSummary& s) {
-    return nlohmann::json::parse(std::ifstream(s.run_json)).at("packing");
-  };
-  CHECK(packing(s1).at("relaxed") == true);
-  CHECK(packing(s1).at("converged") == true);
-  CHECK(packing(sr) == packing(s1));  // the record survives the checkpoint
-  for (const auto* s : {&s1, &s2, &sr}) std::filesystem::remove_all(s->run_json.parent_path());
 }

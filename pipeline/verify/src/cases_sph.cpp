@@ -116,6 +116,9 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
   cfg.formulation = formulation;
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
   cfg.packing = packing;
+  // The relaxed packing at h = 1.46 dx (coefh 0.8429), a stated deviation from the set's 1.59 dx: there the
+  // simple cubic lattice is stable under compression and the relaxation converges (docs/solver.md section 8).
+  if (packing == "relaxed") cfg.coefh = 0.8429;
   cfg.track_displacement = true;
   cfg.pressure_times = {cfg.duration};
   const bool relaxed = packing == "relaxed";
@@ -326,10 +329,10 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(rest_case("sph.box3d.hydrostatic", box3r, 0.7, 3, 0.1, "wendland-c2"));
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
-  // sqrt(gD)): full level. From the lattice they fail: the free surface and the contact lines are out of
-  // balance there and set the liquid moving at 0.03-0.05 sqrt(gD) in the first second, which the set's small
-  // dissipation does not remove within 10 s. The relaxed packing (not in the set: it doubles the pulse's
-  // damping) starts from a balanced state.
+  // sqrt(gD)): full level. From the lattice they fail (0.055 and 0.040 sqrt(gD) at dx 0.1 m): the simple
+  // cubic lattice is unstable under compression at h = 1.59 dx, and the free surface and the contact lines
+  // are out of balance on it. The relaxed packing (an option, not in the set) at h = 1.46 dx starts from a
+  // balanced state on a stable lattice.
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
     cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));

@@ -1,0 +1,109 @@
+// The relaxed initial packing (docs/solver.md section 8): a still tank started from it stays still; the
+// run is the same on 1 and 2 threads and when resumed. Validation label: each relaxation takes ~2 s (minutes
+// under the sanitizers).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "probe_io.hpp"
+#include "slosh/solver/config_fields.hpp"
+#include "sph.hpp"
+
+using namespace slosh::solver;
+
+namespace {
+
+SimulationConfig rest_tank(const std::string& packing) {
+  SimulationConfig c;
+  c.tank = slosh::Tank::parse("box:L=1,B=0.8,H=0.8");
+  c.fill = 0.4;
+  c.dx = 0.1;
+  c.formulation = "accurate";
+  apply_formulation(c, [](std::string_view) { return false; });
+  c.packing = packing;
+  // h = 1.46 dx, where the lattice is stable (test_packing.cpp): at the set's 1.59 dx the relaxation does not
+  // converge (docs/solver.md section 8).
+  c.coefh = 0.8429;
+  c.validate();
+  return c;
+}
+
+/// Largest liquid speed over `steps` time steps from the state at t = 0, m/s.
+double max_speed(detail::Sim<3>& s, int steps) {
+  double vmax = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    s.advance(s.dt, 0.0, 0.0);
+    s.dt = s.cfl_dt();
+    for (std::size_t i = 0; i < s.f.n; ++i)
+      vmax = std::max(
+          vmax, std::sqrt(s.f.v[0][i] * s.f.v[0][i] + s.f.v[1][i] * s.f.v[1][i] + s.f.v[2][i] * s.f.v[2][i]));
+  }
+  return vmax;
+}
+
+}  // namespace
+
+TEST_CASE("relaxed packing: at h = 1.46 dx the forces balance at t = 0 and a still tank stays still") {
+  const SimulationConfig c = rest_tank("relaxed");
+  detail::Sim<3> lattice(rest_tank("lattice")), relaxed(c);
+  const double mass = relaxed.p.mass * static_cast<double>(relaxed.f.n);
+  relaxed.relax();
+  CAPTURE(relaxed.relaxation.iterations);
+  CAPTURE(relaxed.relaxation.residual);
+  REQUIRE(relaxed.relaxation.applied);
+  CHECK(relaxed.relaxation.converged);
+  CHECK(relaxed.relaxation.iterations < detail::kRelaxMaxIterations);
+  CHECK(relaxed.p.mass * static_cast<double>(relaxed.f.n) == mass);
+  // The state at t = 0: at rest, hydrostatic densities of the new heights, no particle outside the tank.
+  for (std::size_t i = 0; i < relaxed.f.n; ++i) {
+    CHECK(relaxed.f.v[2][i] == 0.0);
+    CHECK(relaxed.f.rho[i] == relaxed.hydrostatic_rho(c.fill - relaxed.f.x[2][i]));
+    CHECK(relaxed.f.x[2][i] > 0.0);
+    CHECK(std::abs(relaxed.f.x[0][i]) < relaxed.model.half_x);
+  }
+  relaxed.equation_of_state();
+  CHECK(relaxed.evaluate(0.0).max_acc <= detail::kRelaxTolerance * c.gravity);
+  // docs/solver.md section 8: a still tank moves at less than 1e-3 sqrt(gD). From the lattice the free
+  // surface's imbalance sets it moving at several times that within the first second.
+  const double bound = 1e-3 * std::sqrt(c.gravity * c.fill);
+  const double v_relaxed = max_speed(relaxed, 1000), v_lattice = max_speed(lattice, 1000);
+  CAPTURE(v_relaxed);
+  CAPTURE(v_lattice);
+  CHECK(relaxed.t > 0.5);
+  CHECK(v_relaxed < bound);
+  CHECK(v_lattice > 3.0 * bound);
+}
+
+TEST_CASE("relaxed packing: a relaxed run is the same on 1 and 2 threads, and resumed from its checkpoint") {
+  auto cfg = [](const std::string& name, int threads) {
+    SimulationConfig c = rest_tank("relaxed");
+    c.duration = 0.06, c.output_dt = 0.005, c.checkpoint_minutes = 0, c.threads = threads;
+    c.out_dir = slosh::test::scratch_dir(name);
+    return c;
+  };
+  const auto s1 = run_simulation(cfg("relax-t1", 1)), s2 = run_simulation(cfg("relax-t2", 2));
+  CHECK(slosh::test::file_bytes(s1.probes_csv) == slosh::test::file_bytes(s2.probes_csv));
+  CHECK(slosh::test::file_bytes(s1.health_csv) == slosh::test::file_bytes(s2.health_csv));
+  auto part = cfg("relax-part", 2);
+  std::atomic<bool> cancel{false};
+  const auto si = run_simulation(
+      part, [&](const Progress& p) { cancel = p.steps == s1.steps / 2; }, &cancel);
+  REQUIRE(si.status == RunStatus::Interrupted);
+  part.resume = true;
+  const auto sr = run_simulation(part);
+  CHECK(sr.steps == s1.steps);
+  CHECK(slosh::test::file_bytes(s1.probes_csv) == slosh::test::file_bytes(sr.probes_csv));
+  auto packing = [](const RunSummary& s) {
+    return nlohmann::json::parse(std::ifstream(s.run_json)).at("packing");
+  };
+  CHECK(packing(s1).at("relaxed") == true);
+  CHECK(packing(s1).at("converged") == true);
+  CHECK(packing(sr) == packing(s1));  // the record survives the checkpoint
+  for (const auto* s : {&s1, &s2, &sr}) std::filesystem::remove_all(s->run_json.parent_path());
+}
