@@ -4,7 +4,8 @@
 // balance (their truncated kernels: up to 0.17 g at dx 0.1 m); released from it, a still tank moves at
 // 0.015-0.04 sqrt(gD) and, with the accurate formulation's small dissipation, keeps moving for tens of
 // seconds. The continuity density is the summation density plus a constant per particle, so the state that
-// balances the forces at t = 0 stays balanced.
+// balances the forces at t = 0 stays balanced where the lattice is stable (3D: h = 1.39-1.46 dx,
+// test_packing.cpp; at 1.59 dx the relaxation stalls in re-arrangements).
 #include <algorithm>
 #include <cmath>
 
@@ -17,8 +18,8 @@ namespace {
 /// Pseudo-time step in h / sqrt(g D): the forces here are gravity and the pressure of the still liquid (no
 /// acoustic stiffness: the density is a function of height), so the step is not the acoustic CFL's.
 constexpr double kStep = 0.3;
-/// Velocity damping per iteration, exp(-1/kDampSteps): about critical for the lattice's slowest surface
-/// modes at dx 0.1 m (measured: 20 iterations converge in 1e4 where 8 and 60 stall above 1e-3 m/s^2).
+/// Velocity damping per iteration, exp(-1/kDampSteps) (measured in the rest box at h = 1.43 dx, dx 0.1 m:
+/// 18 reached 1.5e-4 m/s^2 in 1e4 iterations; 8 and 49 were still above 0.03 m/s^2 after 2000-3000).
 constexpr double kDampSteps = 20.0;
 /// No particle moves more than this fraction of dx in one iteration (the first, from the lattice's
 /// imbalance at the surface, would otherwise move the top layer by several dx).
