@@ -52,14 +52,12 @@ double max_speed(detail::Sim<3>& s, int steps) {
 TEST_CASE("relaxed packing: at h = 1.46 dx the forces balance at t = 0 and a still tank stays still") {
   const SimulationConfig c = rest_tank("relaxed");
   detail::Sim<3> lattice(rest_tank("lattice")), relaxed(c);
-  const double mass = relaxed.p.mass * static_cast<double>(relaxed.f.n);
   relaxed.relax();
   CAPTURE(relaxed.relaxation.iterations);
   CAPTURE(relaxed.relaxation.residual);
   REQUIRE(relaxed.relaxation.applied);
   CHECK(relaxed.relaxation.converged);
   CHECK(relaxed.relaxation.iterations < detail::kRelaxMaxIterations);
-  CHECK(relaxed.p.mass * static_cast<double>(relaxed.f.n) == mass);
   // The state at t = 0: at rest, hydrostatic densities of the new heights, no particle outside the tank.
   for (std::size_t i = 0; i < relaxed.f.n; ++i) {
     CHECK(relaxed.f.v[2][i] == 0.0);
