@@ -126,9 +126,9 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
   Case c;
   c.id = cid;
   c.group = "sph";
-  c.title =
-      fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}{}", dim, tank, dx,
-                  accurate ? ", accurate formulation, 10 s" : "", relaxed ? ", relaxed initial packing" : "");
+  c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}{}", dim, tank, dx,
+                        accurate ? ", accurate formulation, 10 s" : "",
+                        relaxed ? ", relaxed initial packing at h = 1.46 dx" : "");
   c.sims = {{id, cfg}};
   c.settings = {{"tank", tank},         {"fill_m", fill},
                 {"dim", dim},           {"dx_m", dx},
