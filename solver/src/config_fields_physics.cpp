@@ -228,7 +228,8 @@ std::vector<ConfigField> step_fields() {
        .help =
            "initial liquid arrangement: lattice (the paper's) | relaxed (the lattice moved, before t = 0, "
            "to where the forces balance its hydrostatic load; a still surface only: with an initial tilt "
-           "the lattice; it converges where the lattice is stable, in 3D for h = 1.39-1.46 dx: "
+           "the lattice; it converges where a stable packing exists, in 3D for h = 1.39-1.46 dx and about "
+           "1.65 dx: "
            "docs/solver.md section 8)",
        .check = one_of({"lattice", "relaxed"}, "must be 'lattice' or 'relaxed'")},
   };

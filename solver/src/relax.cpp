@@ -4,8 +4,9 @@
 // balance (their truncated kernels: up to 0.17 g at dx 0.1 m); released from it, a still tank moves at
 // 0.015-0.04 sqrt(gD) and, with the accurate formulation's small dissipation, keeps moving for tens of
 // seconds. The continuity density is the summation density plus a constant per particle, so the state that
-// balances the forces at t = 0 stays balanced where the lattice is stable (3D: h = 1.39-1.46 dx,
-// test_packing.cpp; at 1.59 dx the relaxation stalls in re-arrangements).
+// balances the forces at t = 0 stays balanced where a stable packing exists (3D: h = 1.39-1.46 dx, where the
+// simple cubic lattice is stable, and 1.65 dx, where the face-centred cubic one is: test_packing.cpp; at 1.59
+// dx no cubic lattice is, and the relaxation stalls in re-arrangements).
 #include <algorithm>
 #include <cmath>
 
@@ -28,12 +29,6 @@ constexpr double kMaxMove = 0.05;
 }  // namespace
 
 template <int D>
-double Sim<D>::hydrostatic_rho(double head) const {
-  const double P = head > 0.0 ? p.rho0 * p.g * head : 0.0;
-  return p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
-}
-
-template <int D>
 void Sim<D>::relax() {
   // Residual bound: a force of 2e-5 g moves a still tank by ~2e-4 m/s in 1 s (measured, box 1 x 0.6 m,
   // D = 0.7 m, dx 0.1 m: the rest state at 1e-3 sqrt(gD) = 2.6e-3 m/s needs below ~1e-3 m/s^2).
@@ -48,8 +43,11 @@ void Sim<D>::relax() {
     std::fill(f.v_n[d].begin(), f.v_n[d].begin() + f.n, 0.0);
   }
   relaxation = {};
+  grid.disp = grid.skin;  // sort first
   for (int it = 0;; ++it) {
-    sort_fluid(true);  // permutes v_n with the positions
+    // As the time loop: re-sort once a particle may have moved more than half the skin (sort_fluid(true)
+    // permutes v_n with the positions); the moves below are counted from the sort.
+    if (2.0 * grid.disp > grid.skin) sort_fluid(true), grid.disp = grid.disp_n = 0.0;
     for (std::size_t i = 0; i < f.n; ++i) f.rho[i] = hydrostatic_rho(depth - f.x[D - 1][i]);
     equation_of_state();
     const EvalStats s = evaluate(0.0);
@@ -69,6 +67,7 @@ void Sim<D>::relax() {
     const double scale = vmax > lim ? lim / vmax : 1.0;
     for (std::size_t i = 0; i < f.n; ++i)
       for (int d = 0; d < D; ++d) f.x[d][i] += step_r * scale * f.v_n[d][i];
+    grid.disp += step_r * scale * vmax;
   }
   relaxation.applied = true;
   relaxation.converged = relaxation.residual <= tol;
@@ -84,8 +83,6 @@ void Sim<D>::relax() {
   sort_fluid(false);
 }
 
-template double Sim<2>::hydrostatic_rho(double) const;
-template double Sim<3>::hydrostatic_rho(double) const;
 template void Sim<2>::relax();
 template void Sim<3>::relax();
 

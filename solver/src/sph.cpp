@@ -76,6 +76,12 @@ double Sim<D>::pressure(double rho) const {
 }
 
 template <int D>
+double Sim<D>::hydrostatic_rho(double head) const {
+  const double P = head > 0.0 ? p.rho0 * p.g * head : 0.0;
+  return p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
+}
+
+template <int D>
 void Sim<D>::place() {
   std::size_t nf = 0, nb = 0;
   place_particles<D>(

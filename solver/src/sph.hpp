@@ -94,9 +94,10 @@ template <int D, class P, class Op, class Acc>
 inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 /// The relaxed packing (relax.cpp) stops when no liquid acceleration exceeds this many g, or after
-/// kRelaxMaxIterations rate evaluations (run.json records which).
+/// kRelaxMaxIterations rate evaluations (run.json records which). The cap: at h = 1.65 dx the rest box of
+/// `slosh verify` (dx 0.1 m) converges in 36 560, the cylinder in 24 834; at 1.59 dx it does not converge.
 inline constexpr double kRelaxTolerance = 2e-5;
-inline constexpr int kRelaxMaxIterations = 20000;
+inline constexpr int kRelaxMaxIterations = 60000;
 
 /// What the relaxed packing did (relax.cpp; run.json "packing").
 struct Relaxation {

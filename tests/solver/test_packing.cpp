@@ -1,4 +1,5 @@
-// The linear stability of the simple cubic lattice under compression (docs/solver.md section 8).
+// The linear stability of the simple and face-centred cubic lattices under compression (docs/solver.md
+// section 8).
 #include <doctest/doctest.h>
 
 #include <Eigen/Dense>
@@ -18,20 +19,22 @@ using namespace slosh::solver;
 
 namespace {
 
-/// The smallest eigenvalue, over wave vectors k in [0, pi/dx]^3, of the transverse part of
-/// T(k) = m sum_r H(r) (1 - cos k.r) on the simple cubic lattice of spacing dx (rho = 1), with H the Hessian
-/// of W. Linearised about the lattice under a uniform pressure P, the pressure term P_a/rho_a^2 +
+/// The smallest eigenvalue, over wave vectors k, of the transverse part of T(k) = m sum_r H(r) (1 - cos k.r)
+/// on the Bravais lattice with primitive vectors the columns of A (one particle per dx^3, rho = 1), with H
+/// the Hessian of W. Linearised about the lattice under a uniform pressure P, the pressure term P_a/rho_a^2 +
 /// P_b/rho_b^2 gives omega^2 e = Q' (G.e) G + 2 (P/rho^2) T(k) e, G = m sum_r grad W sin(k.r) (Morris
 /// 1996, J. Comput. Phys. 125:1); the acoustic part Q' ~ c0^2 holds the modes along G, so the lattice is
-/// stable under compression (P > 0) where T is positive on the plane normal to G. Units 1/dx^2.
-double lattice_transverse_min(double h_over_dx, int nk) {
+/// stable under compression (P > 0) where T is positive on the plane normal to G. k runs over the nk^3
+/// points s / nk (s integer) of the reciprocal cell, which holds k = pi/dx on the cubic axes for even nk.
+/// Units 1/dx^2.
+double transverse_min(double h_over_dx, const Eigen::Matrix3d& A, int nk) {
   const Kernel<3> ker(KernelKind::WendlandC2, h_over_dx);
-  const int n = static_cast<int>(std::ceil(2.0 * h_over_dx));
+  const int n = static_cast<int>(std::ceil(2.0 * h_over_dx)) + 2;
   std::vector<Eigen::Vector3d> rs;
   for (int i = -n; i <= n; ++i)
     for (int j = -n; j <= n; ++j)
       for (int k = -n; k <= n; ++k) {
-        const Eigen::Vector3d r(i, j, k);
+        const Eigen::Vector3d r = A * Eigen::Vector3d(i, j, k);
         if (r.norm() > 0.0 && r.norm() < 2.0 * h_over_dx) rs.push_back(r);
       }
   // W'(r) = F r; W'' by a central difference of W' (step 1e-5 dx, error ~1e-10 of W'').
@@ -45,11 +48,12 @@ double lattice_transverse_min(double h_over_dx, int nk) {
     H.push_back(d2 * u * u.transpose() + d1 / q * (Eigen::Matrix3d::Identity() - u * u.transpose()));
     gradw.push_back(d1 * u);
   }
+  const Eigen::Matrix3d B = 2.0 * M_PI * A.inverse().transpose();  // reciprocal vectors as columns
   double worst = 1e300;
   for (int a = 0; a < nk; ++a)
     for (int b = 0; b < nk; ++b)
       for (int c = 0; c < nk; ++c) {
-        const Eigen::Vector3d kv = M_PI / (nk - 1) * Eigen::Vector3d(a, b, c);
+        const Eigen::Vector3d kv = B * Eigen::Vector3d(a, b, c) / nk;
         if (kv.norm() == 0.0) continue;
         Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
         Eigen::Vector3d G = Eigen::Vector3d::Zero();
@@ -67,6 +71,15 @@ double lattice_transverse_min(double h_over_dx, int nk) {
   return worst;
 }
 
+/// The simple cubic lattice of spacing dx, and the face-centred cubic one of the same particle volume
+/// (cube edge 4^(1/3) dx).
+const Eigen::Matrix3d kSimpleCubic = Eigen::Matrix3d::Identity();
+Eigen::Matrix3d face_centred() {
+  Eigen::Matrix3d A;
+  A << 0, 1, 1, 1, 0, 1, 1, 1, 0;
+  return 0.5 * std::cbrt(4.0) * A;
+}
+
 }  // namespace
 
 TEST_CASE("packing: the simple cubic lattice is stable under compression only for 1.39 <= h/dx <= 1.462") {
@@ -77,11 +90,22 @@ TEST_CASE("packing: the simple cubic lattice is stable under compression only fo
   c.formulation = "accurate";
   apply_formulation(c, [](std::string_view) { return false; });
   const double h_set = c.smoothing_length() / c.dx;
-  CHECK(lattice_transverse_min(h_set, 21) < -0.01);
+  CHECK(transverse_min(h_set, kSimpleCubic, 40) < -0.01);
   for (double h : {1.40, 1.43, 1.46}) {
     CAPTURE(h);
-    CHECK(lattice_transverse_min(h, 21) > -1e-9);
+    CHECK(transverse_min(h, kSimpleCubic, 40) > -1e-9);
   }
-  CHECK(lattice_transverse_min(1.38, 21) < -1e-3);
-  CHECK(lattice_transverse_min(1.47, 21) < -1e-5);
+  CHECK(transverse_min(1.38, kSimpleCubic, 40) < -1e-3);
+  CHECK(transverse_min(1.47, kSimpleCubic, 40) < -1e-5);
+}
+
+TEST_CASE("packing: the face-centred cubic lattice is stable under compression at h = 1.63-1.65 dx") {
+  // Where the relaxed packing converges (1.65 dx, `sph.*3d.hydrostatic-relaxed`); at the set's 1.59 dx it is
+  // unstable too (-0.0045; the relaxation there does not converge), and again at 1.70 dx.
+  for (double h : {1.63, 1.64, 1.65}) {
+    CAPTURE(h);
+    CHECK(transverse_min(h, face_centred(), 20) > -1e-9);
+  }
+  CHECK(transverse_min(1.59, face_centred(), 20) < -1e-3);
+  CHECK(transverse_min(1.70, face_centred(), 20) < -1e-4);
 }

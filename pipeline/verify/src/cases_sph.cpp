@@ -116,9 +116,11 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
   cfg.formulation = formulation;
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
   cfg.packing = packing;
-  // The relaxed packing at h = 1.46 dx (coefh 0.8429), a stated deviation from the set's 1.59 dx: there the
-  // simple cubic lattice is stable under compression and the relaxation converges (docs/solver.md section 8).
-  if (packing == "relaxed") cfg.coefh = 0.8429;
+  // The relaxed packing at h = 1.65 dx (coefh 0.9526), a stated deviation from the set's 1.59 dx: there the
+  // relaxation converges (at 1.59 dx it does not; the face-centred cubic lattice is stable under compression
+  // for 1.63-1.65 dx, test_packing.cpp), and the still tank stays within the bound (docs/solver.md section
+  // 8).
+  if (packing == "relaxed") cfg.coefh = 0.9526;
   cfg.track_displacement = true;
   cfg.pressure_times = {cfg.duration};
   const bool relaxed = packing == "relaxed";
@@ -128,7 +130,7 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
   c.group = "sph";
   c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}{}", dim, tank, dx,
                         accurate ? ", accurate formulation, 10 s" : "",
-                        relaxed ? ", relaxed initial packing at h = 1.46 dx" : "");
+                        relaxed ? ", relaxed initial packing at h = 1.65 dx" : "");
   c.sims = {{id, cfg}};
   c.settings = {{"tank", tank},         {"fill_m", fill},
                 {"dim", dim},           {"dx_m", dx},
@@ -331,8 +333,8 @@ std::vector<Case> sph_cases(Level level) {
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
   // sqrt(gD)): full level. From the lattice they fail (0.055 and 0.040 sqrt(gD) at dx 0.1 m): the simple
   // cubic lattice is unstable under compression at h = 1.59 dx, and the free surface and the contact lines
-  // are out of balance on it. The relaxed packing (an option, not in the set) at h = 1.46 dx starts from a
-  // balanced state on a stable lattice.
+  // are out of balance on it. The relaxed packing (an option, not in the set) at h = 1.65 dx starts from a
+  // balanced, stable packing.
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
     cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));
