@@ -95,7 +95,8 @@ inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 /// The relaxed packing (relax.cpp) stops when no liquid acceleration exceeds this many g, or after
 /// kRelaxMaxIterations rate evaluations (run.json records which). The cap: at h = 1.65 dx the rest box of
-/// `slosh verify` (dx 0.1 m) converges in 36 560, the cylinder in 24 834; at 1.59 dx it does not converge.
+/// `slosh verify` (dx 0.1 m) converges in 38 797 iterations; its cylinder stops at the cap, 2.2 times above
+/// the tolerance, still at rest within the bound; at 1.59 dx the box does not converge.
 inline constexpr double kRelaxTolerance = 2e-5;
 inline constexpr int kRelaxMaxIterations = 60000;
 
