@@ -25,9 +25,10 @@ namespace {
 /// P_b/rho_b^2 gives omega^2 e = Q' (G.e) G + 2 (P/rho^2) T(k) e, G = m sum_r grad W sin(k.r) (Morris
 /// 1996, J. Comput. Phys. 125:1); the acoustic part Q' ~ c0^2 holds the modes along G, so the lattice is
 /// stable under compression (P > 0) where T is positive on the plane normal to G. k runs over the nk^3
-/// points s / nk (s integer) of the reciprocal cell, which holds k = pi/dx on the cubic axes for even nk.
-/// Units 1/dx^2.
-double transverse_min(double h_over_dx, const Eigen::Matrix3d& A, int nk) {
+/// points s / nk (s integer) of the reciprocal cell, which holds k = pi/dx on the cubic axes for even nk;
+/// `octant` keeps s <= nk/2, enough where the reciprocal vectors are orthogonal mirror directions of the
+/// lattice (simple cubic: the eigenvalues are even in each component of k). Units 1/dx^2.
+double transverse_min(double h_over_dx, const Eigen::Matrix3d& A, int nk, bool octant = false) {
   const Kernel<3> ker(KernelKind::WendlandC2, h_over_dx);
   const int n = static_cast<int>(std::ceil(2.0 * h_over_dx)) + 2;
   std::vector<Eigen::Vector3d> rs;
@@ -49,10 +50,11 @@ double transverse_min(double h_over_dx, const Eigen::Matrix3d& A, int nk) {
     gradw.push_back(d1 * u);
   }
   const Eigen::Matrix3d B = 2.0 * M_PI * A.inverse().transpose();  // reciprocal vectors as columns
+  const int top = octant ? nk / 2 : nk - 1;
   double worst = 1e300;
-  for (int a = 0; a < nk; ++a)
-    for (int b = 0; b < nk; ++b)
-      for (int c = 0; c < nk; ++c) {
+  for (int a = 0; a <= top; ++a)
+    for (int b = 0; b <= top; ++b)
+      for (int c = 0; c <= top; ++c) {
         const Eigen::Vector3d kv = B * Eigen::Vector3d(a, b, c) / nk;
         if (kv.norm() == 0.0) continue;
         Eigen::Matrix3d T = Eigen::Matrix3d::Zero();
@@ -90,13 +92,13 @@ TEST_CASE("packing: the simple cubic lattice is stable under compression only fo
   c.formulation = "accurate";
   apply_formulation(c, [](std::string_view) { return false; });
   const double h_set = c.smoothing_length() / c.dx;
-  CHECK(transverse_min(h_set, kSimpleCubic, 40) < -0.01);
+  CHECK(transverse_min(h_set, kSimpleCubic, 40, true) < -0.01);
   for (double h : {1.40, 1.43, 1.46}) {
     CAPTURE(h);
-    CHECK(transverse_min(h, kSimpleCubic, 40) > -1e-9);
+    CHECK(transverse_min(h, kSimpleCubic, 40, true) > -1e-9);
   }
-  CHECK(transverse_min(1.38, kSimpleCubic, 40) < -1e-3);
-  CHECK(transverse_min(1.47, kSimpleCubic, 40) < -1e-5);
+  CHECK(transverse_min(1.38, kSimpleCubic, 40, true) < -1e-3);
+  CHECK(transverse_min(1.47, kSimpleCubic, 40, true) < -1e-5);
 }
 
 TEST_CASE("packing: the face-centred cubic lattice is stable under compression at h = 1.63-1.65 dx") {
