@@ -116,21 +116,23 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
   cfg.formulation = formulation;
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
   cfg.packing = packing;
+  const bool relaxed = packing == "relaxed";
   // The relaxed packing at h = 1.65 dx (coefh 0.9526), a stated deviation from the set's 1.59 dx: there the
   // relaxation converges (at 1.59 dx it does not; the face-centred cubic lattice is stable under compression
   // for 1.63-1.65 dx, test_packing.cpp), and the still tank stays within the bound (docs/solver.md section
   // 8).
-  if (packing == "relaxed") cfg.coefh = 0.9526;
+  if (relaxed) cfg.coefh = 0.9526;
   cfg.track_displacement = true;
   cfg.pressure_times = {cfg.duration};
-  const bool relaxed = packing == "relaxed";
   const std::string id = sim_id(cfg, "rest") + (accurate ? "-accurate" : "") + (relaxed ? "-relaxed" : "");
   Case c;
   c.id = cid;
   c.group = "sph";
-  c.title = fmt::format("Hydrostatic tank at rest, {}D {}, dx = {} m{}{}", dim, tank, dx,
-                        accurate ? ", accurate formulation, 10 s" : "",
-                        relaxed ? ", relaxed initial packing at h = 1.65 dx" : "");
+  c.title = fmt::format(
+      "Hydrostatic tank at rest, {}D {}, dx = {} m{}{}", dim, tank, dx,
+      accurate ? ", accurate formulation, 10 s" : "",
+      relaxed ? fmt::format(", relaxed initial packing at h = {:.2f} dx", cfg.smoothing_length() / cfg.dx)
+              : "");
   c.sims = {{id, cfg}};
   c.settings = {{"tank", tank},         {"fill_m", fill},
                 {"dim", dim},           {"dx_m", dx},
