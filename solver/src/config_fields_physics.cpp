@@ -210,6 +210,19 @@ std::vector<ConfigField> step_fields() {
              require(c.wall_impedance == 0.0 || c.boundary == "adami", "wall_impedance",
                      "needs boundary = adami (a dynamic boundary's pressure comes from its own density)");
            }},
+      {.name = "wall_occupancy",
+       .member = &C::wall_occupancy,
+       .json = "wall_occupancy",
+       .help = "Adami walls: the share of the liquid's own pressure term a wall particle carries: full "
+               "(Adami et al. 2012) | liquid (by the liquid in its support against a full tank's: none "
+               "above the surface, where the wall otherwise holds the contact line down; docs/solver.md "
+               "section 8)",
+       .check = one_of({"full", "liquid"}, "must be 'full' or 'liquid'"),
+       .also =
+           [](const C& c) {
+             require(c.wall_occupancy == "full" || c.boundary == "adami", "wall_occupancy",
+                     "needs boundary = adami (a dynamic boundary particle has no liquid-side pressure)");
+           }},
       {.name = "initial_tilt",
        .member = &C::initial_tilt,
        .json = "initial_tilt_m",
@@ -228,9 +241,8 @@ std::vector<ConfigField> step_fields() {
        .help =
            "initial liquid arrangement: lattice (the paper's) | relaxed (the lattice moved, before t = 0, "
            "to where the forces balance its hydrostatic load; a still surface only: with an initial tilt "
-           "the lattice; it converges where a stable packing exists, in 3D for h = 1.39-1.46 dx and about "
-           "1.65 dx: "
-           "docs/solver.md section 8)",
+           "the lattice; it converges where a stable packing exists: at the accurate set's h with its wall "
+           "occupancy, docs/solver.md section 8)",
        .check = one_of({"lattice", "relaxed"}, "must be 'lattice' or 'relaxed'")},
   };
 }

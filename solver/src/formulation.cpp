@@ -51,6 +51,10 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       // 95 % fill (dx 0.1 m: up to 5 particles out at 16, 1 at 32); the pulse's period as without it, its
       // damping about 0.1 % of critical higher at L/dx 15 (docs/solver.md section 8).
       {"wall_impedance", "64"},
+      // The side walls carry the liquid's own pressure term only where the liquid stands beside them: as
+      // published they hold a resting box's liquid down by 1.2 % of its weight at the contact line, and a
+      // relaxed packing does not converge (walls.cpp; docs/solver.md section 8, "The contact line").
+      {"wall_occupancy", "liquid"},
   };
 }
 

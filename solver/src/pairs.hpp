@@ -365,9 +365,10 @@ struct Source {
   std::array<const T*, D> x{};
   std::array<const T*, D> v{};
   const T *rho = nullptr, *p_rho2 = nullptr;
-  std::size_t stride = 1;     ///< of v, rho and p_rho2
-  const float* cs = nullptr;  ///< sound speed (single precision in both: it only scales the viscosity)
-  std::size_t cs_stride = 1;
+  std::size_t stride = 1;      ///< of v, rho and p_rho2
+  const float* cs = nullptr;   ///< sound speed (single precision in both: it only scales the viscosity)
+  std::size_t cs_stride = 1;   ///< of cs and psi
+  const float* psi = nullptr;  ///< boundary: the wall's occupancy (kRecPsi); liquid: none
   const float* rec = nullptr;  ///< float records (float sources)
 };
 
@@ -384,7 +385,7 @@ inline Source<D> source(const Boundary<D>& bd) {
   Source<D> s;
   for (int d = 0; d < D; ++d) s.x[d] = bd.x[d].data(), s.v[d] = nullptr;
   s.rho = bd.rho.data(), s.p_rho2 = bd.p_rho2.data();
-  s.cs = bd.rec.data() + kRecCs, s.cs_stride = kRecB;
+  s.cs = bd.rec.data() + kRecCs, s.cs_stride = kRecB, s.psi = bd.rec.data() + kRecPsi;
   return s;
 }
 /// The single-precision mirrors (filled by the equation of state before every rate evaluation).
@@ -403,7 +404,7 @@ inline Source<D, float> source_f(const Boundary<D>& bd) {
   const float* r = bd.rec.data();
   for (int d = 0; d < D; ++d) s.x[d] = bd.xf[d].data(), s.v[d] = nullptr;
   s.rho = r + kRecRho, s.p_rho2 = r + kRecPRho2, s.stride = kRecB;
-  s.cs = r + kRecCs, s.cs_stride = kRecB, s.rec = r;
+  s.cs = r + kRecCs, s.cs_stride = kRecB, s.rec = r, s.psi = r + kRecPsi;
   return s;
 }
 template <int D, class T>
@@ -454,6 +455,7 @@ struct RateOp {
   Source<D, T> src;
   std::array<T, D> va{};
   T rhoa = 0, p_rho2_a = 0, csa = 0, ra = 0;
+  T psi_a = 1;    ///< a boundary particle's occupancy (kRecPsi), on its liquid neighbours' pressure term
   T diffuse = 0;  ///< delta h c0 for liquid-liquid pairs, 0 otherwise
   /// Fourtakas et al. (2019): the hydrostatic density difference rho^H_a - rho^H_b = hydro . r_ab, hydro =
   /// rho0 b / c0^2 for the tank frame's body force b = (-a_g, [0,] -g), kg/m^4: their pairwise
@@ -477,7 +479,9 @@ struct RateOp {
     T vb[D];
     const std::size_t k = b * src.stride;
     for_dims<D>([&](auto d) { vb[d] = Moving ? src.v[d][k] : T(0); });
-    math<Moving, Scatter>(s, j, in, dr, r2, vb, src.rho[k], src.p_rho2[k], T(src.cs[b * src.cs_stride]));
+    const T psib = Moving ? T(1) : T(src.psi[b * src.cs_stride]);
+    math<Moving, Scatter>(s, j, in, dr, r2, vb, src.rho[k], src.p_rho2[k], T(src.cs[b * src.cs_stride]),
+                          psib);
   }
 
   /// Adds the shares of the first `count` lanes of the last block to their neighbours' rate records
@@ -499,7 +503,8 @@ struct RateOp {
   /// of both (it is symmetric).
   template <bool Moving, bool Scatter = false>
   [[gnu::always_inline]] inline void math(Acc& s, std::size_t j, bool in, const Rab<D, T> dr, T r2,
-                                          const T* vb, const T rb, const T p_rho2_b, const T csb) const {
+                                          const T* vb, const T rb, const T p_rho2_b, const T csb,
+                                          const T psib = T(1)) const {
     const T r = std::sqrt(r2);
     const T F = ker.template f_in<K>(r);
     const T W = ker.template w_in<K>(r);
@@ -517,7 +522,15 @@ struct RateOp {
     const T pi = vr < T(0) ? pi_raw : T(0);
     const T fw = W * p.inv_wdp, f2 = fw * fw;
     const T tens = p.tensile * f2 * f2 * (ra + (p_rho2_b > T(0) ? T(0.01) * p_rho2_b : T(-0.2) * p_rho2_b));
-    T pp = p_rho2_a + p_rho2_b;
+    // A wall pair carries the liquid's own term by the wall particle's occupancy psi (walls.cpp): b is the
+    // wall seen from the liquid (!Moving), a is the wall in its own loop (Moving, full stencil).
+    T pp;
+    if constexpr (!Moving)
+      pp = psib * p_rho2_a + p_rho2_b;
+    else if constexpr (!Scatter)
+      pp = p_rho2_a + psi_a * p_rho2_b;
+    else
+      pp = p_rho2_a + p_rho2_b;
     // The floor (wall pairs only) is left out of the liquid pairs' half stencil, the hot loop.
     if constexpr (!(Moving && Scatter)) pp = pp > p.pp_min ? pp : p.pp_min;
     const T mF = m * F;

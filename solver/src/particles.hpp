@@ -16,10 +16,11 @@ namespace slosh::solver::detail {
 inline constexpr std::size_t kLanes = 16;
 /// Position of padding entries: far from everything (finite, so r^2 stays finite).
 inline constexpr double kFar = 1.0e10;
-/// Float records of the pair loop: liquid [rho, P/rho^2, c, 0, v (D), 0...] (8 floats), boundary the first
-/// four (Fluid::rec, Boundary::rec): a neighbour's fields share a cache line.
+/// Float records of the pair loop: liquid [rho, P/rho^2, c, 0, v (D), 0...] (8 floats), boundary [rho,
+/// P/rho^2, c, psi] (psi: the wall's occupancy, walls.cpp; 1 but with wall_occupancy "liquid") (Fluid::rec,
+/// Boundary::rec): a neighbour's fields share a cache line.
 inline constexpr std::size_t kRecF = 8, kRecB = 4;
-inline constexpr std::size_t kRecRho = 0, kRecPRho2 = 1, kRecCs = 2, kRecV = 4;
+inline constexpr std::size_t kRecRho = 0, kRecPRho2 = 1, kRecCs = 2, kRecPsi = 3, kRecV = 4;
 
 template <int D>
 using Vec = std::array<double, D>;
@@ -97,6 +98,10 @@ struct Boundary {
   std::vector<float> rec;                ///< kRecB floats per particle
   std::vector<std::uint8_t> type;
   std::vector<std::uint32_t> id;
+  /// wall_occupancy "liquid" (walls.cpp): each particle's kernel sum over a full tank's liquid lattice, and
+  /// the ramp of the occupancy psi = clamp((sum W / wref - occ_lo) / occ_span, 0, 1); empty otherwise.
+  std::vector<double> wref;
+  double occ_lo = 0.0, occ_span = 1.0;
   void resize(std::size_t count) {
     n = count;
     const std::size_t np = count + kLanes;

@@ -64,7 +64,7 @@ ForceBlock boundary_forces(const Sim<D>& s) {
         Vec<D> xa;
         for (int d = 0; d < D; ++d) xa[d] = bd.x[d][a];
         op.rhoa = bd.rho[a], op.p_rho2_a = bd.p_rho2[a], op.csa = bd.rec[a * kRecB + kRecCs],
-        op.ra = tensile_r(bd.p_rho2[a]);
+        op.ra = tensile_r(bd.p_rho2[a]), op.psi_a = bd.rec[a * kRecB + kRecPsi];
         typename RateOp<D, K, double, true>::Acc acc{};
         for (int r = 0; r < Grid<D>::kRows; ++r)
           for_range<D, true>(fs.x, grid.fstart[rows[2 * r]], grid.fstart[rows[2 * r + 1] + 1], xa, s.p.rc2,

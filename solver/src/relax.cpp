@@ -4,9 +4,10 @@
 // balance (their truncated kernels: up to 0.17 g at dx 0.1 m); released from it, a still tank moves at
 // 0.015-0.04 sqrt(gD) and, with the accurate formulation's small dissipation, keeps moving for tens of
 // seconds. The continuity density is the summation density plus a constant per particle, so the state that
-// balances the forces at t = 0 stays balanced where a stable packing exists (3D: h = 1.39-1.46 dx, where the
-// simple cubic lattice is stable, and 1.65 dx, where the face-centred cubic one is: test_packing.cpp; at 1.59
-// dx no cubic lattice is, and the relaxation stalls in re-arrangements).
+// balances the forces at t = 0 stays balanced where a stable packing exists: at the set's h = 1.59 dx with
+// its wall occupancy (walls.cpp; with wall_occupancy "full" the contact line is pushed down and the
+// relaxation stalls in re-arrangements there), and at 1.39-1.46 dx and 1.65 dx, where the simple and the
+// face-centred cubic lattice are stable (test_packing.cpp).
 #include <algorithm>
 #include <cmath>
 

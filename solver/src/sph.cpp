@@ -62,6 +62,7 @@ Sim<D>::Sim(const SimulationConfig& config, bool allocate) : cfg(config) {
   place();
   setup_grid();
   sort_boundary();
+  if (p.adami && cfg.wall_occupancy == "liquid") wall_reference();
   sort_fluid(false);
 }
 
@@ -239,6 +240,7 @@ void Sim<D>::equation_of_state() {
   parallel_for(bd.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
       eos(bd.rho[i], bd.p_rho2[i], bd.rec.data() + i * kRecB);
+      bd.rec[i * kRecB + kRecPsi] = 1.0f;  // Adami walls: wall_state() sets it
       for (int d = 0; d < D; ++d) bd.xf[d][i] = static_cast<float>(bd.x[d][i] - grid.centre[d]);
     }
   });

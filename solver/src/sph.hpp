@@ -94,9 +94,9 @@ template <int D, class P, class Op, class Acc>
 inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 /// The relaxed packing (relax.cpp) stops when no liquid acceleration exceeds this many g, or after
-/// kRelaxMaxIterations rate evaluations (run.json records which). The cap: at h = 1.65 dx the rest box of
-/// `slosh verify` (dx 0.1 m) converges in 38 797 iterations; its cylinder stops at the cap, 2.2 times above
-/// the tolerance, still at rest within the bound; at 1.59 dx the box does not converge.
+/// kRelaxMaxIterations rate evaluations (run.json records which). The cap: at the set's h = 1.59 dx the rest
+/// cases of `slosh verify` (dx 0.1 m) converge in 14 231 (box) and 43 766 (cylinder) iterations; at 1.65 dx
+/// with wall_occupancy "full" the box took 38 797.
 inline constexpr double kRelaxTolerance = 2e-5;
 inline constexpr int kRelaxMaxIterations = 60000;
 
@@ -149,6 +149,8 @@ class Sim {
   /// With boundary "adami": every boundary particle's pressure and density from the liquid around it at
   /// ground acceleration ag (walls.cpp); call after equation_of_state(). Otherwise nothing.
   void wall_state(double ag);
+  /// wall_occupancy "liquid": Boundary::wref and the occupancy ramp (walls.cpp), once after placement.
+  void wall_reference();
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
   /// The relaxed packing (relax.cpp): moves the liquid to where the forces vanish under the hydrostatic

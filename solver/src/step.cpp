@@ -22,6 +22,7 @@ template <int D, KernelKind K, class T, bool General, bool Moving>
   for (int d = 0; d < D; ++d) xa[d] = own.x[d][a], op.va[d] = Moving ? own.v[d][k] : T(0);
   op.rhoa = own.rho[k], op.p_rho2_a = own.p_rho2[k], op.csa = T(own.cs[a * own.cs_stride]);
   op.ra = T(tensile_r(pr_a));
+  if constexpr (!Moving) op.psi_a = T(own.psi[a * own.cs_stride]);
   return op;
 }
 

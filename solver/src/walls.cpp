@@ -86,6 +86,10 @@ SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, std::size_t lo, st
       const double rho = p.rho0 * std::pow(1.0 + std::max(P, 0.0) / p.B, 1.0 / p.gamma);
       bd.rho[a] = rho;
       sim.eos(rho, bd.p_rho2[a], bd.rec.data() + a * kRecB);
+      double psi = 1.0;
+      if (!bd.wref.empty() && bd.wref[a] > 0.0)
+        psi = std::clamp((w / bd.wref[a] - bd.occ_lo) / bd.occ_span, 0.0, 1.0);
+      bd.rec[a * kRecB + kRecPsi] = static_cast<float>(psi);
     }
   }
 }
@@ -111,7 +115,67 @@ void Sim<D>::wall_state(double ag) {
     adami_k<KernelKind::WendlandC2>(ag);
 }
 
+/// The occupancy of a side-wall particle (wall_occupancy "liquid"). A wall particle stands for the mirror
+/// image of the liquid in front of it (Adami et al. 2012); where it stands above the liquid's surface that
+/// image is empty, yet its pairs still carry the liquid's own term P_a/rho_a^2 and push the liquid at the
+/// contact line down: in a 3D box at rest (dx 0.1 m, h = 1.59 dx) the side walls then hold 1.2 % of the
+/// liquid's weight down. The occupancy compares the liquid in the particle's support, r = sum_f W_wf / wref,
+/// with a full tank's (wref: the liquid lattice continued up to the roof) and ramps psi linearly from 0 at a
+/// wall particle one layer above the top liquid layer to 1 at one level with it, on the lattice (r = 1 -
+/// r_level and r_level, from the kernel's layer sums below). Bottom and roof particles, and side-wall
+/// particles out of the lattice's reach (wref = 0), keep psi = 1: the roof's pairs under an impact are the
+/// quantity the 95 % fill measures, and were not re-measured with it.
+template <int D>
+void Sim<D>::wall_reference() {
+  // Horizontal pattern of the liquid (its lowest layer: every layer repeats it) and the interior's levels.
+  const double z0 = model.layer_z(0);
+  std::vector<Vec<D>> col;
+  for (std::size_t i = 0; i < f.n; ++i)
+    if (std::abs(f.x[D - 1][i] - z0) < 1e-6 * p.dx) {
+      Vec<D> x{};
+      for (int d = 0; d < D - 1; ++d) x[d] = f.x[d][i];
+      col.push_back(x);
+    }
+  std::vector<double> levels;
+  for (int k = 0; k < model.nz_tank; ++k) levels.push_back(model.layer_z(k));
+  const double rc = ker.support(), rc2 = rc * rc;
+  bd.wref.assign(bd.n + kLanes, 0.0);
+  parallel_for(bd.n, 256, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t a = lo; a < hi; ++a) {
+      double s = 0.0;
+      if (bd.type[a] != kWall) continue;  // the bottom lies under the liquid; the roof keeps psi = 1
+      for (const auto& c : col) {
+        double r2h = 0.0;
+        for (int d = 0; d < D - 1; ++d) r2h += (bd.x[d][a] - c[d]) * (bd.x[d][a] - c[d]);
+        if (r2h >= rc2) continue;
+        for (double z : levels) {
+          const double dz = bd.x[D - 1][a] - z, r2 = r2h + dz * dz;
+          if (r2 < rc2) s += ker.w(std::sqrt(r2));
+        }
+      }
+      bd.wref[a] = s;
+    }
+  });
+  // The lattice's layer sums L_l = sum over one layer l spacings away of W: a particle level with the top
+  // layer sees L_0 + sum_{l>0} L_l of the full sum L_0 + 2 sum_{l>0} L_l.
+  const int n = static_cast<int>(std::ceil(rc / p.dx));
+  double own = 0.0, side = 0.0;
+  for (int l = 0; l <= n; ++l) {
+    double layer = 0.0;
+    for (int i = -n; i <= n; ++i)
+      for (int j = (D == 3 ? -n : 0); j <= (D == 3 ? n : 0); ++j) {
+        const double r = p.dx * std::sqrt(double(i * i + j * j + l * l));
+        if (r < rc) layer += ker.w(r);
+      }
+    (l == 0 ? own : side) += layer;
+  }
+  const double level = (own + side) / (own + 2.0 * side);
+  bd.occ_lo = 1.0 - level, bd.occ_span = 2.0 * level - 1.0;
+}
+
 template void Sim<2>::wall_state(double);
 template void Sim<3>::wall_state(double);
+template void Sim<2>::wall_reference();
+template void Sim<3>::wall_reference();
 
 }  // namespace slosh::solver::detail

@@ -8,7 +8,7 @@ slosh_add_test(solver_unit SOURCES test_kernel.cpp test_neighbours.cpp test_geom
                test_bad_config.cpp test_half_stencil.cpp test_packing.cpp
                LIBS slosh::solver slosh::pipeline_analysis LABEL unit)
 target_include_directories(solver_unit PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)
-slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp test_precision.cpp test_relaxed.cpp
+slosh_add_test(solver_validation SOURCES test_hydrostatic.cpp test_precision.cpp test_relaxed.cpp test_occupancy.cpp
                test_free_decay.cpp test_force_window.cpp LIBS slosh::solver slosh::pipeline_analysis
                LABEL validation)
 target_include_directories(solver_validation PRIVATE ${PROJECT_SOURCE_DIR}/solver/src)

@@ -41,23 +41,24 @@ std::vector<double> brute_rates(const Sim<D>& s, double ag) {
     op.ra = tensile_r(s.f.p_rho2[a]), op.diffuse = p.delta_hc0, op.hydro = hydro;
     typename RateOp<D, K, double, true>::Acc acc{};
     auto visit = [&](auto moving, const std::array<std::vector<double>, D>& x, std::size_t b,
-                     const double* vb, double rb, double prb, double csb) {
+                     const double* vb, double rb, double prb, double csb, double psib) {
       double dr[3] = {0, 0, 0}, r2 = 0;
       for (int d = 0; d < D; ++d) dr[d] = s.f.x[d][a] - x[d][b], r2 += dr[d] * dr[d];
       if (r2 >= p.rc2) return;
       op.template math<decltype(moving)::value>(acc, 0, true, Rab<D>{dr[0], dr[1], dr[D - 1]}, r2, vb, rb,
-                                                prb, csb);
+                                                prb, csb, psib);
     };
     for (std::size_t b = 0; b < s.f.n; ++b) {
       if (b == a) continue;
       double vb[D];
       for (int d = 0; d < D; ++d) vb[d] = s.f.v[d][b];
-      visit(std::true_type{}, s.f.x, b, vb, s.f.rho[b], s.f.p_rho2[b], s.f.rec[b * kRecF + kRecCs]);
+      visit(std::true_type{}, s.f.x, b, vb, s.f.rho[b], s.f.p_rho2[b], s.f.rec[b * kRecF + kRecCs], 1.0);
     }
     op.p = pw;
     const double zero[D] = {};
     for (std::size_t b = 0; b < s.bd.n; ++b)
-      visit(std::false_type{}, s.bd.x, b, zero, s.bd.rho[b], s.bd.p_rho2[b], s.bd.rec[b * kRecB + kRecCs]);
+      visit(std::false_type{}, s.bd.x, b, zero, s.bd.rho[b], s.bd.p_rho2[b], s.bd.rec[b * kRecB + kRecCs],
+            s.bd.rec[b * kRecB + kRecPsi]);  // the wall's occupancy (walls.cpp; test_occupancy.cpp)
     double* r = out.data() + a * kRate;
     for (int d = 0; d < D; ++d) {
       r[RateSlot<D>::kAcc + d] = acc.acc[d][0] + body[d];

@@ -102,8 +102,9 @@ TEST_CASE("packing: the simple cubic lattice is stable under compression only fo
 }
 
 TEST_CASE("packing: the face-centred cubic lattice is stable under compression at h = 1.63-1.65 dx") {
-  // Where the relaxed packing converges (1.65 dx, `sph.*3d.hydrostatic-relaxed`); at the set's 1.59 dx it is
-  // unstable too (-0.0058; the relaxation there does not converge), and again at 1.70 dx.
+  // Where the relaxed packing converged with wall_occupancy "full" (1.65 dx); at the set's 1.59 dx it is
+  // unstable too (-0.0058; there the relaxation converges only with the wall occupancy), and again at 1.70
+  // dx.
   for (double h : {1.63, 1.64, 1.65}) {
     CAPTURE(h);
     CHECK(transverse_min(h, face_centred(), 20) > -1e-9);

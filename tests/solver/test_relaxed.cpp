@@ -26,10 +26,7 @@ SimulationConfig rest_tank(const std::string& packing) {
   c.dx = 0.1;
   c.formulation = "accurate";
   apply_formulation(c, [](std::string_view) { return false; });
-  c.packing = packing;
-  // h = 1.46 dx, where the lattice is stable (test_packing.cpp): at the set's 1.59 dx the relaxation does not
-  // converge (docs/solver.md section 8).
-  c.coefh = 0.8429;
+  c.packing = packing;  // at the set's h = 1.59 dx (with its wall occupancy: without, it does not converge)
   c.validate();
   return c;
 }
@@ -49,7 +46,7 @@ double max_speed(detail::Sim<3>& s, int steps) {
 
 }  // namespace
 
-TEST_CASE("relaxed packing: at h = 1.46 dx the forces balance at t = 0 and a still tank stays still") {
+TEST_CASE("relaxed packing: the forces balance at t = 0 and a still tank stays still") {
   const SimulationConfig c = rest_tank("relaxed");
   detail::Sim<3> lattice(rest_tank("lattice")), relaxed(c);
   relaxed.relax();

@@ -117,11 +117,6 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
   cfg.packing = packing;
   const bool relaxed = packing == "relaxed";
-  // The relaxed packing at h = 1.65 dx (coefh 0.9526), a stated deviation from the set's 1.59 dx: there the
-  // relaxation converges (at 1.59 dx it does not; the face-centred cubic lattice is stable under compression
-  // for 1.63-1.65 dx, test_packing.cpp), and the still tank stays within the bound (docs/solver.md section
-  // 8).
-  if (relaxed) cfg.coefh = 0.9526;
   cfg.track_displacement = true;
   cfg.pressure_times = {cfg.duration};
   const std::string id = sim_id(cfg, "rest") + (accurate ? "-accurate" : "") + (relaxed ? "-relaxed" : "");
@@ -333,15 +328,14 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(rest_case("sph.box3d.hydrostatic", box3r, 0.7, 3, 0.1, "wendland-c2"));
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
-  // sqrt(gD)): full level. From the lattice they fail (0.055 and 0.040 sqrt(gD) at dx 0.1 m): the simple
-  // cubic lattice is unstable under compression at h = 1.59 dx, and the free surface and the contact lines
-  // are out of balance on it. The relaxed packing (an option, not in the set) at h = 1.65 dx starts from a
-  // balanced, stable packing.
+  // sqrt(gD)). From the relaxed packing (an option, not in the set: it doubles the sloshing damping) in quick
+  // (42 s and 54 s on one core). From the lattice they fail (0.022 and 0.020 sqrt(gD) at dx 0.1 m): the
+  // simple cubic lattice is unstable under compression at h = 1.59 dx; full level.
+  cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed", box3r, 0.7, 3, 0.1, "", "accurate", "relaxed"));
+  cs.push_back(rest_case("sph.cyl3d.hydrostatic-relaxed", cylr, 0.7, 3, 0.1, "", "accurate", "relaxed"));
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
     cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));
-    cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed", box3r, 0.7, 3, 0.1, "", "accurate", "relaxed"));
-    cs.push_back(rest_case("sph.cyl3d.hydrostatic-relaxed", cylr, 0.7, 3, 0.1, "", "accurate", "relaxed"));
   }
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-cubic", box3r, 0.7, 3, 0.1, "cubic-spline"));

@@ -119,6 +119,12 @@ struct SimulationConfig {
   /// particle than dx adds where it approaches the wall at u_n (weighted average; one-sided like the wall's
   /// P >= 0); 0 = off (docs/solver.md section 8, walls.cpp).
   double wall_impedance = 0.0;
+  /// Adami walls: how much of the liquid's own pressure term P_a/rho_a^2 a boundary particle carries (its
+  /// pairs' pressure term is psi_w P_a/rho_a^2 + P_w/rho_w^2): "full" (psi_w = 1, Adami et al. 2012 as
+  /// published) | "liquid" (psi_w from the liquid in the wall particle's support against a full tank's:
+  /// 0 where the wall stands above the liquid, whose mirror image is empty there; walls.cpp,
+  /// docs/solver.md section 8).
+  std::string wall_occupancy = "full";
   /// A named set of formulation settings (apply_formulation, config_fields.hpp): "paper" (the defaults) |
   /// "accurate" (docs/solver.md section 8). Each setting of the set that an option or study key gives
   /// explicitly overrides it; the set itself changes nothing a run computes.
