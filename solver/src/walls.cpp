@@ -94,6 +94,27 @@ SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, std::size_t lo, st
   }
 }
 
+/// The share of a full lattice's kernel sum that a particle level with the top layer sees: its own layer
+/// and those below, L_0 + sum_{l>0} L_l of L_0 + 2 sum_{l>0} L_l, with L_l the sum of W over the layer l
+/// spacings dz away (horizontal spacing dx).
+template <int D>
+double level_share(const Kernel<D>& ker, double dx, double dz) {
+  const double rc = ker.support();
+  const int n = static_cast<int>(std::ceil(rc / std::min(dx, dz)));
+  double own = 0.0, side = 0.0;
+  for (int l = 0; l <= n; ++l) {
+    double layer = 0.0;
+    for (int i = -n; i <= n; ++i)
+      for (int j = (D == 3 ? -n : 0); j <= (D == 3 ? n : 0); ++j) {
+        const double r = dx == dz ? dx * std::sqrt(double(i * i + j * j + l * l))
+                                  : std::sqrt(dx * dx * double(i * i + j * j) + dz * dz * double(l * l));
+        if (r < rc) layer += ker.w(r);
+      }
+    (l == 0 ? own : side) += layer;
+  }
+  return (own + side) / (own + 2.0 * side);
+}
+
 }  // namespace
 
 template <int D>
@@ -142,8 +163,8 @@ void Sim<D>::wall_reference() {
   bd.wref.assign(bd.n + kLanes, 0.0);
   parallel_for(bd.n, 256, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t a = lo; a < hi; ++a) {
-      double s = 0.0;
       if (bd.type[a] != kWall) continue;  // the bottom lies under the liquid; the roof keeps psi = 1
+      double s = 0.0;
       for (const auto& c : col) {
         double r2h = 0.0;
         for (int d = 0; d < D - 1; ++d) r2h += (bd.x[d][a] - c[d]) * (bd.x[d][a] - c[d]);
@@ -156,20 +177,7 @@ void Sim<D>::wall_reference() {
       bd.wref[a] = s;
     }
   });
-  // The lattice's layer sums L_l = sum over one layer l spacings away of W: a particle level with the top
-  // layer sees L_0 + sum_{l>0} L_l of the full sum L_0 + 2 sum_{l>0} L_l.
-  const int n = static_cast<int>(std::ceil(rc / p.dx));
-  double own = 0.0, side = 0.0;
-  for (int l = 0; l <= n; ++l) {
-    double layer = 0.0;
-    for (int i = -n; i <= n; ++i)
-      for (int j = (D == 3 ? -n : 0); j <= (D == 3 ? n : 0); ++j) {
-        const double r = p.dx * std::sqrt(double(i * i + j * j + l * l));
-        if (r < rc) layer += ker.w(r);
-      }
-    (l == 0 ? own : side) += layer;
-  }
-  const double level = (own + side) / (own + 2.0 * side);
+  const double level = level_share<D>(ker, p.dx, model.dz);
   bd.occ_lo = 1.0 - level, bd.occ_span = 2.0 * level - 1.0;
 }
 
