@@ -1,6 +1,6 @@
 // The wall occupancy of Adami walls (walls.cpp, docs/solver.md section 8): on the lattice a wall particle
 // level with the top liquid layer or below it carries the liquid's own pressure term fully and one above it
-// not at all (to 1 %) (the mirror image of the liquid is empty there), in 2D, in a 3D box and in a cylinder;
+// not at all, to 1 % (the mirror image of the liquid is empty there), in 2D, in a 3D box and in a cylinder;
 // with "full" and with the dynamic boundary every boundary particle carries it fully; and in a box at rest
 // the bottom then carries the liquid's weight, the side walls none of it.
 #include <doctest/doctest.h>
