@@ -62,8 +62,8 @@ Sim<D>::Sim(const SimulationConfig& config, bool allocate) : cfg(config) {
   place();
   setup_grid();
   sort_boundary();
-  if (p.adami && cfg.wall_occupancy == "liquid") wall_reference();
   sort_fluid(false);
+  if (p.adami && cfg.wall_occupancy == "liquid") wall_reference();
 }
 
 template <int D>

@@ -16,7 +16,9 @@
 // acceleration presses against the wall. Nor can the wall pull: its pairs' pressure term is floored at 0
 // (Params::pp_min), so that liquid in tension beside it is not drawn through it.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "sph.hpp"
 
@@ -106,8 +108,7 @@ double level_share(const Kernel<D>& ker, double dx, double dz) {
     double layer = 0.0;
     for (int i = -n; i <= n; ++i)
       for (int j = (D == 3 ? -n : 0); j <= (D == 3 ? n : 0); ++j) {
-        const double r = dx == dz ? dx * std::sqrt(double(i * i + j * j + l * l))
-                                  : std::sqrt(dx * dx * double(i * i + j * j) + dz * dz * double(l * l));
+        const double r = std::sqrt(dx * dx * double(i * i + j * j) + dz * dz * double(l * l));
         if (r < rc) layer += ker.w(r);
       }
     (l == 0 ? own : side) += layer;
@@ -148,32 +149,40 @@ void Sim<D>::wall_state(double ag) {
 /// quantity the 95 % fill measures, and were not re-measured with it.
 template <int D>
 void Sim<D>::wall_reference() {
-  // Horizontal pattern of the liquid (its lowest layer: every layer repeats it) and the interior's levels.
+  // The plan columns are the lowest liquid layer's particles (every layer repeats its pattern), found
+  // through the liquid's cell list (sorted: cells of side >= (2h + skin) / kReach), so that each wall
+  // particle visits the columns of the cells around it, not all of them.
   const double z0 = model.layer_z(0);
-  std::vector<Vec<D>> col;
-  for (std::size_t i = 0; i < f.n; ++i)
-    if (std::abs(f.x[D - 1][i] - z0) < 1e-6 * p.dx) {
-      Vec<D> x{};
-      for (int d = 0; d < D - 1; ++d) x[d] = f.x[d][i];
-      col.push_back(x);
-    }
+  const int cz = grid.coord(z0, D - 1);
   std::vector<double> levels;
   for (int k = 0; k < model.nz_tank; ++k) levels.push_back(model.layer_z(k));
   const double rc = ker.support(), rc2 = rc * rc;
+  constexpr int R = Grid<D>::kReach;
   bd.wref.assign(bd.n + kLanes, 0.0);
   parallel_for(bd.n, 256, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t a = lo; a < hi; ++a) {
       if (bd.type[a] != kWall) continue;  // the bottom lies under the liquid; the roof keeps psi = 1
+      std::array<int, D> c{};
+      c[D - 1] = cz;
+      const int cx = grid.coord(bd.x[0][a], 0), cy = D == 3 ? grid.coord(bd.x[D - 2][a], D - 2) : 0;
       double s = 0.0;
-      for (const auto& c : col) {
-        double r2h = 0.0;
-        for (int d = 0; d < D - 1; ++d) r2h += (bd.x[d][a] - c[d]) * (bd.x[d][a] - c[d]);
-        if (r2h >= rc2) continue;
-        for (double z : levels) {
-          const double dz = bd.x[D - 1][a] - z, r2 = r2h + dz * dz;
-          if (r2 < rc2) s += ker.w(std::sqrt(r2));
+      for (int j = (D == 3 ? std::max(cy - R, 0) : 0);
+           j <= (D == 3 ? std::min(cy + R, grid.n[D - 2] - 1) : 0); ++j)
+        for (int i = std::max(cx - R, 0); i <= std::min(cx + R, grid.n[0] - 1); ++i) {
+          c[0] = i;
+          if constexpr (D == 3) c[1] = j;
+          const std::size_t k = grid.linear(c);
+          for (std::size_t q = grid.fstart[k]; q < grid.fstart[k + 1]; ++q) {
+            if (std::abs(f.x[D - 1][q] - z0) >= 1e-6 * p.dx) continue;
+            double r2h = 0.0;
+            for (int d = 0; d < D - 1; ++d) r2h += (bd.x[d][a] - f.x[d][q]) * (bd.x[d][a] - f.x[d][q]);
+            if (r2h >= rc2) continue;
+            for (double z : levels) {
+              const double dz = bd.x[D - 1][a] - z, r2 = r2h + dz * dz;
+              if (r2 < rc2) s += ker.w(std::sqrt(r2));
+            }
+          }
         }
-      }
       bd.wref[a] = s;
     }
   });

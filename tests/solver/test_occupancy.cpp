@@ -120,3 +120,35 @@ TEST_CASE("wall occupancy: in a box at rest the bottom carries the liquid's weig
   CHECK(std::abs(liquid - 1.0) < 0.01);
   CHECK(full - 1.0 > 0.01);
 }
+
+TEST_CASE("wall occupancy: the reference sums from the cell list equal the brute force over every column") {
+  // wref (walls.cpp, Sim::wall_reference) finds the plan columns through the liquid's cell list; the
+  // reference here visits every column and level of the full tank's lattice for every side-wall particle.
+  const auto check = []<int D>(detail::Sim<D>& s) {
+    const double z0 = s.model.layer_z(0), rc = s.ker.support();
+    std::size_t compared = 0, off = 0;
+    for (std::size_t a = 0; a < s.bd.n; ++a) {
+      if (s.bd.type[a] != detail::kWall) continue;
+      double ref = 0.0;
+      for (std::size_t i = 0; i < s.f.n; ++i) {
+        if (std::abs(s.f.x[D - 1][i] - z0) > 1e-6 * s.p.dx) continue;
+        for (int k = 0; k < s.model.nz_tank; ++k) {
+          double r2 = 0.0;
+          for (int d = 0; d < D - 1; ++d) r2 += std::pow(s.bd.x[d][a] - s.f.x[d][i], 2);
+          r2 += std::pow(s.bd.x[D - 1][a] - s.model.layer_z(k), 2);
+          if (r2 < rc * rc) ref += s.ker.w(std::sqrt(r2));
+        }
+      }
+      off += std::abs(s.bd.wref[a] - ref) > 1e-12 * std::max(ref, 1.0) ? 1 : 0;
+      compared += ref > 0.0 ? 1 : 0;
+    }
+    CHECK(compared > 50);
+    CHECK(off == 0);
+  };
+  detail::Sim<2> s2(tank(2, "box:L=1,B=1,H=1", "liquid"));
+  check(s2);
+  detail::Sim<3> box(tank(3, "box:L=1,B=0.6,H=1", "liquid"));
+  check(box);
+  detail::Sim<3> cyl(tank(3, "cylinder:R=0.5,H=1", "liquid"));
+  check(cyl);
+}
