@@ -241,8 +241,9 @@ std::vector<ConfigField> step_fields() {
        .help =
            "initial liquid arrangement: lattice (the paper's) | relaxed (the lattice moved, before t = 0, "
            "to where the forces balance its hydrostatic load; a still surface only: with an initial tilt "
-           "the lattice; it converges where a stable packing exists: at the accurate set's h with its wall "
-           "occupancy, docs/solver.md section 8)",
+           "the lattice; run.json says whether it converged: it does at the accurate set's h with its wall "
+           "occupancy in the verify rest tanks at dx 0.1 m, not in the study's box at dx 0.2 m, "
+           "docs/solver.md section 8)",
        .check = one_of({"lattice", "relaxed"}, "must be 'lattice' or 'relaxed'")},
   };
 }

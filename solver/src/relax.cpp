@@ -5,8 +5,9 @@
 // 0.015-0.04 sqrt(gD) and, with the accurate formulation's small dissipation, keeps moving for tens of
 // seconds. The continuity density is the summation density plus a constant per particle, so the state that
 // balances the forces at t = 0 stays balanced where a stable packing exists: at the set's h = 1.59 dx with
-// its wall occupancy (walls.cpp; with wall_occupancy "full" the contact line is pushed down and the
-// relaxation stalls in re-arrangements there), and at 1.39-1.46 dx and 1.65 dx, where the simple and the
+// its wall occupancy in the verify rest tanks (walls.cpp; with wall_occupancy "full" the contact line is
+// pushed down and the relaxation stalls in re-arrangements there; in the study's 3 x 3 m box at dx 0.2 m it
+// stops at the cap, docs/solver.md section 8), and at 1.39-1.46 dx and 1.65 dx, where the simple and the
 // face-centred cubic lattice are stable (test_packing.cpp).
 #include <algorithm>
 #include <cmath>
