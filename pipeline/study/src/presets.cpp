@@ -87,7 +87,7 @@ std::vector<Preset> builtin_presets() {
       "all 16 cases on a 2-core machine in at most 45 minutes: 3D SPH on the accurate formulation "
       "(docs/solver.md section 8: Adami walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 "
       "sqrt(gD)) at dx = 0.15 m (L/dx = 20) with the one-evaluation Verlet step, over a 10 s strong-motion "
-      "window: 24 min on 2 cores (AMD EPYC with AVX-512); its free decay: period +0.6 %, damping 1.4 % of "
+      "window: 24 min on 2 cores (AMD EPYC with AVX-512); its free decay: period +1.1 %, damping 1.2 % of "
       "critical, where the paper's terms at dx = 0.2 m (quick-paper) give -13 % and 7.7 %");
   for (auto& [key, value] : quick.settings) {
     if (key == "solver.dx") value = "0.15";
