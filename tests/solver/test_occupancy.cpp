@@ -56,6 +56,18 @@ std::array<std::size_t, 3> misplaced(detail::Sim<D>& s) {
   return n;
 }
 
+/// Calls check on the occupancy's three test tanks with `wall_occupancy = liquid`: 2D, a 3D box and a
+/// cylinder.
+template <class F>
+void on_three_tanks(F&& check) {
+  detail::Sim<2> s2(tank(2, "box:L=1,B=1,H=1", "liquid"));
+  check(s2);
+  detail::Sim<3> box(tank(3, "box:L=1,B=0.6,H=1", "liquid"));
+  check(box);
+  detail::Sim<3> cyl(tank(3, "cylinder:R=0.5,H=1", "liquid"));
+  check(cyl);
+}
+
 }  // namespace
 
 TEST_CASE("wall occupancy: on the lattice, 1 level with the liquid and below, 0 above (2D, box, cylinder)") {
@@ -66,12 +78,7 @@ TEST_CASE("wall occupancy: on the lattice, 1 level with the liquid and below, 0 
     CHECK(below == 0);
     CHECK(above == 0);
   };
-  detail::Sim<2> s2(tank(2, "box:L=1,B=1,H=1", "liquid"));
-  check(s2);
-  detail::Sim<3> box(tank(3, "box:L=1,B=0.6,H=1", "liquid"));
-  check(box);
-  detail::Sim<3> cyl(tank(3, "cylinder:R=0.5,H=1", "liquid"));
-  check(cyl);
+  on_three_tanks(check);
 }
 
 TEST_CASE("wall occupancy: 'full' and the dynamic boundary carry the liquid's term fully everywhere") {
@@ -145,10 +152,5 @@ TEST_CASE("wall occupancy: the reference sums from the cell list equal the brute
     CHECK(compared > 50);
     CHECK(off == 0);
   };
-  detail::Sim<2> s2(tank(2, "box:L=1,B=1,H=1", "liquid"));
-  check(s2);
-  detail::Sim<3> box(tank(3, "box:L=1,B=0.6,H=1", "liquid"));
-  check(box);
-  detail::Sim<3> cyl(tank(3, "cylinder:R=0.5,H=1", "liquid"));
-  check(cyl);
+  on_three_tanks(check);
 }
