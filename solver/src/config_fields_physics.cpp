@@ -242,8 +242,8 @@ std::vector<ConfigField> step_fields() {
            "initial liquid arrangement: lattice (the paper's) | relaxed (the lattice moved, before t = 0, "
            "to where the forces balance its hydrostatic load; a still surface only: with an initial tilt "
            "the lattice; run.json says whether it converged: it does at the accurate set's h with its wall "
-           "occupancy in the verify rest tanks at dx 0.1 m, not in the study's box at dx 0.2 m, "
-           "docs/solver.md section 8)",
+           "occupancy in the study's tanks at dx 0.2 m and the verify rest tanks at dx 0.1 m; for rest "
+           "states: it doubles the damping of sloshing, docs/solver.md section 8)",
        .check = one_of({"lattice", "relaxed"}, "must be 'lattice' or 'relaxed'")},
   };
 }

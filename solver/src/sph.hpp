@@ -94,9 +94,11 @@ template <int D, class P, class Op, class Acc>
 inline constexpr std::uint64_t kVerletSteps = 10;
 inline constexpr std::size_t kCellGrain = 64;  ///< cells per parallel block (fixed: thread-independent)
 /// The relaxed packing (relax.cpp) stops when no liquid acceleration exceeds this many g, or after
-/// kRelaxMaxIterations rate evaluations (run.json records which). The cap: at the set's h = 1.59 dx the rest
-/// cases of `slosh verify` (dx 0.1 m) converge in 14 231 (box) and 43 766 (cylinder) iterations; at 1.65 dx
-/// with wall_occupancy "full" the box took 38 797.
+/// kRelaxMaxIterations rate evaluations (run.json records which; at the cap it returns the state of the
+/// lowest residual it passed). The cap: at the set's h = 1.59 dx the rest cases of `slosh verify` converge in
+/// 3 547 (box 1 x 0.6 m) and 3 247 (cylinder R = 0.6 m) iterations at dx 0.1 m, the study's box and cylinder
+/// in 7 477 and 7 623 at dx 0.2 m (FIRE; the damped dynamics before it took 14 231 and 43 766 in the first
+/// two and reached the cap in the study's box).
 inline constexpr double kRelaxTolerance = 2e-5;
 inline constexpr int kRelaxMaxIterations = 60000;
 
@@ -154,8 +156,9 @@ class Sim {
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
   /// The relaxed packing (relax.cpp): moves the liquid to where the forces vanish under the hydrostatic
-  /// load, then sets the state at t = 0 (at rest, hydrostatic densities).
-  void relax();
+  /// load, then sets the state at t = 0 (at rest, hydrostatic densities); after max_iterations rate
+  /// evaluations without converging, the state of the lowest residual seen.
+  void relax(int max_iterations = kRelaxMaxIterations);
   /// Tait inverted at the hydrostatic pressure rho0 g head (0 above the surface), kg/m^3.
   double hydrostatic_rho(double head) const;
   /// Shepard filter of the liquid densities (docs/solver.md section 1).

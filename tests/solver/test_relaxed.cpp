@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -73,6 +74,30 @@ TEST_CASE("relaxed packing: the forces balance at t = 0 and a still tank stays s
   CHECK(relaxed.t > 0.5);
   CHECK(v_relaxed < bound);
   CHECK(v_lattice > 3.0 * bound);
+}
+
+TEST_CASE("relaxed packing: stopped at its cap, it returns the state of the lowest residual it passed") {
+  // Brute force over the caps: relax(k) walks the same deterministic path as relax(k + 10) for its first k
+  // iterations, so its residual is the least over a growing prefix (never above the last cap's), and the
+  // state returned must re-evaluate to it. A relaxation that returned its last iterate fails the first
+  // check: the largest acceleration rises on the way (FIRE's uphill restarts).
+  const SimulationConfig c = rest_tank("relaxed");
+  double last = std::numeric_limits<double>::infinity();
+  int kept = 0;
+  for (int cap = 0; cap <= 300; cap += 10) {
+    detail::Sim<3> s(c);
+    s.relax(cap);
+    CAPTURE(cap);
+    const double r = s.relaxation.residual;
+    CHECK(s.relaxation.iterations == cap);
+    CHECK_FALSE(s.relaxation.converged);
+    CHECK(r <= last);
+    kept += r == last;
+    last = r;
+    s.equation_of_state();  // relax() left the hydrostatic densities of the returned heights
+    CHECK(s.evaluate(0.0).max_acc == doctest::Approx(r).epsilon(1e-5));  // float pair sums, re-sorted
+  }
+  CHECK(kept > 0);  // some caps ended past the lowest state: the test saw a return of an earlier state
 }
 
 TEST_CASE("relaxed packing: a relaxed run is the same on 1 and 2 threads, and resumed from its checkpoint") {
