@@ -329,7 +329,7 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
   // sqrt(gD)). From the relaxed packing (an option, not in the set: it doubles the sloshing damping): in
-  // quick the study's own tanks at dx 0.2 m (about 100 s each on one core), in full also these small ones
+  // quick the study's own tanks at dx 0.2 m (80-95 s each, verify quick), in full also these small ones
   // at dx 0.1 m. From the lattice they fail (0.022 and 0.037 sqrt(gD) at dx 0.1 m): the simple cubic
   // lattice is unstable under compression at h = 1.59 dx; full level.
   cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed-study", "box:L=3,B=3,H=3", 2.0, 3, 0.2, "",
