@@ -102,6 +102,9 @@ struct Boundary {
   /// the ramp of the occupancy psi = clamp((sum W / wref - occ_lo) / occ_span, 0, 1); empty otherwise.
   std::vector<double> wref;
   double occ_lo = 0.0, occ_span = 1.0;
+  /// wall_impedance > 0 (walls.cpp): each particle's outward unit wall normal, once after placement; empty
+  /// otherwise.
+  std::array<std::vector<double>, D> normal;
   void resize(std::size_t count) {
     n = count;
     const std::size_t np = count + kLanes;
@@ -116,6 +119,8 @@ struct Boundary {
     for (int d = 0; d < D; ++d) b += x[d].capacity() * sizeof(double) + xf[d].capacity() * sizeof(float);
     for (auto* w : {&rho, &rho_n, &drho, &p_rho2}) b += w->capacity() * sizeof(double);
     b += rec.capacity() * sizeof(float);
+    b += wref.capacity() * sizeof(double);
+    for (int d = 0; d < D; ++d) b += normal[d].capacity() * sizeof(double);
     return b;
   }
 };

@@ -67,9 +67,11 @@ MemoryEstimate estimate(const SimulationConfig& config) {
   const std::size_t d = static_cast<std::size_t>(config.dim);
   // Liquid: x, v, x_n, v_n, a (d each) + rho, rho_n, drho, p_rho2 (double) + sort keys (2 uint32) + id +
   // float xs, xf (d each) and the 8-float record; boundary: x (d) + 4 doubles + type + id + float xf (d) and
-  // a 4-float record. (detail::Fluid / detail::Boundary; cells of (2h + skin) / 2.)
+  // a 4-float record, and with Adami walls their normals (d) and occupancy reference (1 double).
+  // (detail::Fluid / detail::Boundary; cells of (2h + skin) / 2.)
   const std::size_t liquid = (5 * d + (config.track_displacement ? d : 0) + 4) * 8 + 3 * 4 + (2 * d + 8) * 4;
-  const std::size_t boundary = (d + 4) * 8 + 1 + 4 + (d + 4) * 4;
+  const std::size_t walls = config.boundary == "adami" ? (d + 1) * 8 : 0;
+  const std::size_t boundary = (d + 4) * 8 + walls + 1 + 4 + (d + 4) * 4;
   const double h = config.smoothing_length(), side = 1.025 * h;
   const auto m = detail::tank_model(config);
   const double ext = 2.0 * (m.half_x + config.boundary_layers * config.dx) + 4 * side;

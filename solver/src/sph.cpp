@@ -63,6 +63,7 @@ Sim<D>::Sim(const SimulationConfig& config, bool allocate) : cfg(config) {
   setup_grid();
   sort_boundary();
   sort_fluid(false);
+  if (p.adami && p.wall_z > 0.0) wall_normals();
   if (p.adami && cfg.wall_occupancy == "liquid") wall_reference();
 }
 
@@ -150,6 +151,9 @@ void Sim<D>::sort_boundary() {
     s.rho[k] = bd.rho[o];
     s.type[k] = bd.type[o];
     s.id[k] = bd.id[o];
+    // The float mirrors of the pair loop: boundary particles stay where they are, and so do the grid's
+    // centre.
+    for (int d = 0; d < D; ++d) s.xf[d][k] = static_cast<float>(s.x[d][k] - grid.centre[d]);
   }
   bd = std::move(s);
 }
@@ -237,11 +241,12 @@ void Sim<D>::equation_of_state() {
                     f.xf[d][i] = static_cast<float>(f.x[d][i] - grid.centre[d]);
     }
   });
+  // Adami walls: wall_state(), which follows every call, sets the boundary's state and occupancy.
+  if (p.adami) return;
   parallel_for(bd.n, 8192, [&](std::size_t lo, std::size_t hi) {
     for (std::size_t i = lo; i < hi; ++i) {
       eos(bd.rho[i], bd.p_rho2[i], bd.rec.data() + i * kRecB);
-      bd.rec[i * kRecB + kRecPsi] = 1.0f;  // Adami walls: wall_state() sets it
-      for (int d = 0; d < D; ++d) bd.xf[d][i] = static_cast<float>(bd.x[d][i] - grid.centre[d]);
+      bd.rec[i * kRecB + kRecPsi] = 1.0f;
     }
   });
 }

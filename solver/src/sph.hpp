@@ -146,13 +146,16 @@ class Sim {
   void ensure_grid(bool mid_step) {
     if (2.0 * grid.disp > grid.skin) sort_fluid(mid_step);
   }
-  /// Equation of state: p_rho2 = P/rho^2, cs for liquid and boundary.
+  /// Equation of state: p_rho2 = P/rho^2, cs for the liquid, and for the dynamic boundary's particles (Adami
+  /// walls: wall_state() sets theirs); refreshes the liquid's float mirrors.
   void equation_of_state();
   /// With boundary "adami": every boundary particle's pressure and density from the liquid around it at
   /// ground acceleration ag (walls.cpp); call after equation_of_state(). Otherwise nothing.
   void wall_state(double ag);
   /// wall_occupancy "liquid": Boundary::wref and the occupancy ramp (walls.cpp), once after placement.
   void wall_reference();
+  /// wall_impedance > 0: Boundary::normal (walls.cpp), once after sort_boundary().
+  void wall_normals();
   /// Rates of all particles (liquid: a, drho, u; boundary: drho); returns the combined stats.
   EvalStats evaluate(double ag);
   /// The relaxed packing (relax.cpp): moves the liquid to where the forces vanish under the hydrostatic

@@ -48,26 +48,39 @@ Vec<D> wall_normal(const TankModel& m, const Vec<D>& x) {
   return n;
 }
 
+/// The equation of state at rho0, shared by every wall particle at P <= 0.
+struct RestState {
+  double p_rho2 = 0.0;
+  std::array<float, kRecB> rec{};
+};
+
 /// The wall state of the boundary particles of cells [lo, hi) under the body force `body`, with the pair
 /// loop's arithmetic T and candidate compaction (its float mirrors are current after equation_of_state()).
 template <int D, KernelKind K, class T>
-SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, std::size_t lo, std::size_t hi) {
+SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, const RestState& rest, std::size_t lo,
+                             std::size_t hi) {
   const Params& p = sim.p;
   const Grid<D>& grid = sim.grid;
   Boundary<D>& bd = sim.bd;
   const Source<D, T> fs = source_t<D, T>(sim.f), bs = source_t<D, T>(bd);
   const WallPressureOp<D, K, T> op{sim.ker, fs, T(1.0 / (p.dx * p.dx))};
   const T rc2 = T(p.rc2);
-  Rows<D> rows{};
+  constexpr int kRows = Grid<D>::kRows;
+  Rows<D> rows{}, rg{};
   for (std::size_t c = lo; c < hi; ++c) {
     const std::size_t b0 = grid.bstart[c], b1 = grid.bstart[c + 1];
     if (b0 == b1) continue;
+    // The liquid's rows around the cell, once for all its particles; most wall particles above the liquid
+    // have none, and their sums stay 0.
     grid.rows(grid.unlinear(c), rows);
+    grid.ranges(rows, grid.fstart, rg);
+    bool liquid = false;
+    for (int r = 0; r < kRows; ++r) liquid = liquid || rg[2 * r] < rg[2 * r + 1];
     for (std::size_t a = b0; a < b1; ++a) {
       std::array<T, D> xa;
       for (int d = 0; d < D; ++d) xa[d] = bs.x[d][a];
       typename WallPressureOp<D, K, T>::Acc s{};
-      gather<D, true>(grid, rows, grid.fstart, fs.x, xa, rc2, op, s, p.compaction);
+      if (liquid) for_ranges<D, true, kRows>(fs.x, rg, kRows, xa, rc2, op, s, p.compaction);
       const double w = lane_sum(s.w);
       double P = 0.0;
       if (w > 0.0) {
@@ -75,19 +88,22 @@ SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, std::size_t lo, st
         for (int d = 0; d < D; ++d) P += body[d] * lane_sum(s.rw[d]);
         P /= w;
         if (p.wall_z > 0.0) {
-          Vec<D> xw;
-          for (int d = 0; d < D; ++d) xw[d] = bd.x[d][a];
-          const Vec<D> n = wall_normal<D>(sim.model, xw);
           double un = 0.0;
-          for (int d = 0; d < D; ++d) un += n[d] * lane_sum(s.vw[d]);
+          for (int d = 0; d < D; ++d) un += bd.normal[d][a] * lane_sum(s.vw[d]);
           P += p.wall_z * std::max(un / w, 0.0);
         }
       }
       // No suction from a wall (as the dynamic boundary's rho >= rho0): a wall particle at the free surface
-      // would otherwise hold the liquid back as it falls away.
-      const double rho = p.rho0 * std::pow(1.0 + std::max(P, 0.0) / p.B, 1.0 / p.gamma);
-      bd.rho[a] = rho;
-      sim.eos(rho, bd.p_rho2[a], bd.rec.data() + a * kRecB);
+      // would otherwise hold the liquid back as it falls away. At P <= 0 the state is rest's, exactly what
+      // the inverted Tait equation gives there (pow(1, y) = 1); most particles above the liquid are.
+      if (P > 0.0) {
+        const double rho = p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
+        bd.rho[a] = rho;
+        sim.eos(rho, bd.p_rho2[a], bd.rec.data() + a * kRecB);
+      } else {
+        bd.rho[a] = p.rho0, bd.p_rho2[a] = rest.p_rho2;
+        std::copy(rest.rec.begin(), rest.rec.end(), bd.rec.begin() + a * kRecB);
+      }
       double psi = 1.0;
       if (!bd.wref.empty() && bd.wref[a] > 0.0)
         psi = std::clamp((w / bd.wref[a] - bd.occ_lo) / bd.occ_span, 0.0, 1.0);
@@ -123,9 +139,23 @@ template <KernelKind K>
 void Sim<D>::adami_k(double ag) {
   const Vec<D> body = p.body_force<D>(ag);
   const bool single = cfg.precision == "single";
+  RestState rest;
+  eos(p.rho0, rest.p_rho2, rest.rec.data());
   parallel_for(grid.ncells, kCellGrain, [&](std::size_t lo, std::size_t hi) {
-    single ? wall_cells<D, K, float>(*this, body, lo, hi) : wall_cells<D, K, double>(*this, body, lo, hi);
+    single ? wall_cells<D, K, float>(*this, body, rest, lo, hi)
+           : wall_cells<D, K, double>(*this, body, rest, lo, hi);
   });
+}
+
+template <int D>
+void Sim<D>::wall_normals() {
+  for (int d = 0; d < D; ++d) bd.normal[d].assign(bd.n, 0.0);
+  for (std::size_t a = 0; a < bd.n; ++a) {
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = bd.x[d][a];
+    const Vec<D> n = wall_normal<D>(model, x);
+    for (int d = 0; d < D; ++d) bd.normal[d][a] = n[d];
+  }
 }
 
 template <int D>
@@ -194,5 +224,7 @@ template void Sim<2>::wall_state(double);
 template void Sim<3>::wall_state(double);
 template void Sim<2>::wall_reference();
 template void Sim<3>::wall_reference();
+template void Sim<2>::wall_normals();
+template void Sim<3>::wall_normals();
 
 }  // namespace slosh::solver::detail
