@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <tuple>
 #include <vector>
@@ -131,17 +132,29 @@ TEST_CASE("accurate: the Adami wall pressure equals its formula summed over all 
     wet = 0;
     // beta rho0 c0 with beta = 64 and c0 = 15 sqrt(g D) (docs/solver.md section 8)
     CHECK(s.p.wall_z == doctest::Approx(64 * 1000.0 * 15.0 * std::sqrt(9.81 * c.fill)).epsilon(1e-12));
-    std::size_t approached = 0;
+    std::size_t approached = 0, dry = 0, stale = 0;
     for (std::size_t k = 0; k < s.bd.n; ++k) {
       const auto [extrapolated, acoustic, acoustic_scale] = adami_brute(s, k, ag);
       const double P = s.pressure(s.bd.rho[k]), ref = std::max(extrapolated + acoustic, 0.0);
       const double bound = eps_sum * s.p.rho0 * s.p.g * c.fill + eps_acoustic * acoustic_scale;
       worst = std::max(worst, std::abs(P - ref) / bound);
       wet += ref > 0 ? 1 : 0;
+      dry += ref == 0 ? 1 : 0;
       approached += acoustic > 0.01 * s.p.rho0 * s.p.g * c.fill ? 1 : 0;  // the term is exercised
+      // What the pair loop reads is the state of that density, bit for bit (the pass gives P <= 0 rest's
+      // state without the equation of state).
+      double p_rho2 = 0;
+      std::array<float, detail::kRecB> rec{};
+      s.eos(s.bd.rho[k], p_rho2, rec.data());
+      stale += p_rho2 != s.bd.p_rho2[k] ? 1 : 0;
+      for (std::size_t i = 0; i < detail::kRecB; ++i)
+        stale += i != detail::kRecPsi && rec[i] != s.bd.rec[k * detail::kRecB + i] ? 1 : 0;
     }
     CAPTURE(approached);
     CHECK(approached > 10);
+    CAPTURE(dry);
+    CHECK(dry > 10);
+    CHECK(stale == 0);
     CAPTURE(precision);
     CHECK(worst < 1.0);  // the error over its bound
   }
