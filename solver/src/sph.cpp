@@ -151,8 +151,7 @@ void Sim<D>::sort_boundary() {
     s.rho[k] = bd.rho[o];
     s.type[k] = bd.type[o];
     s.id[k] = bd.id[o];
-    // The float mirrors of the pair loop: boundary particles stay where they are, and so do the grid's
-    // centre.
+    // The float mirrors of the pair loop, once: neither the boundary particles nor the grid's centre move.
     for (int d = 0; d < D; ++d) s.xf[d][k] = static_cast<float>(s.x[d][k] - grid.centre[d]);
   }
   bd = std::move(s);

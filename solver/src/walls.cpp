@@ -94,9 +94,9 @@ SLOSH_CLONES void wall_cells(Sim<D>& sim, const Vec<D>& body, const RestState& r
         }
       }
       // No suction from a wall (as the dynamic boundary's rho >= rho0): a wall particle at the free surface
-      // would otherwise hold the liquid back as it falls away. At P <= 0 the state is rest's, exactly what
-      // the inverted Tait equation gives there (pow(1, y) = 1); most particles above the liquid are.
-      if (P > 0.0) {
+      // would otherwise hold the liquid back as it falls away. At P <= 0 (dry particles among them) the
+      // state is rest's, the bits the inverted Tait equation gives there (pow(1, y) = 1), computed once.
+      if (!(P <= 0.0)) {
         const double rho = p.rho0 * std::pow(1.0 + P / p.B, 1.0 / p.gamma);
         bd.rho[a] = rho;
         sim.eos(rho, bd.p_rho2[a], bd.rec.data() + a * kRecB);
