@@ -1,4 +1,5 @@
-// Binary checkpoint: magic, dimension, physics fingerprint, scalars, bookkeeping, particle arrays.
+// Binary checkpoint: magic, dimension, physics fingerprint, scalars, bookkeeping, particle arrays. The
+// packing state: magic, dimension, packing key, the relaxation's record, the liquid's positions and ids.
 #include "checkpoint.hpp"
 
 #include <cstring>
@@ -10,7 +11,8 @@
 namespace slosh::solver::detail {
 
 namespace {
-constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '3'};
+constexpr char kMagic[8] = {'S', 'L', 'O', 'S', 'H', 'C', 'P', '4'};
+constexpr char kPackingMagic[8] = {'S', 'L', 'O', 'S', 'H', 'P', 'K', '1'};
 
 template <class T>
 void put(std::ostream& o, const T& v) {
@@ -24,17 +26,18 @@ void put_array(std::ostream& o, const std::vector<T>& v, std::size_t n) {
 struct Reader {
   std::ifstream in;
   std::filesystem::path path;
+  std::string what = "checkpoint";
   template <class T>
   T get() {
     T v{};
     in.read(reinterpret_cast<char*>(&v), sizeof(T));
-    if (!in) throw InputError(where(path.string(), 0, "checkpoint is truncated or damaged"));
+    if (!in) throw InputError(where(path.string(), 0, what + " is truncated or damaged"));
     return v;
   }
   template <class T>
   void get_array(std::vector<T>& v, std::size_t n) {
     in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    if (!in) throw InputError(where(path.string(), 0, "checkpoint is truncated or damaged"));
+    if (!in) throw InputError(where(path.string(), 0, what + " is truncated or damaged"));
   }
 };
 }  // namespace
@@ -52,7 +55,8 @@ void save_checkpoint(const std::filesystem::path& path, const Sim<D>& s, const B
         put(o, s.t), put(o, s.dt), put(o, s.step), put(o, s.thermal), put(o, s.bad_since);
         put(o, s.roof_window), put(o, s.shear_window);
         const Relaxation& rx = s.relaxation;
-        put(o, std::uint8_t{rx.applied}), put(o, std::uint8_t{rx.converged}), put(o, rx.iterations);
+        put(o, std::uint8_t{rx.applied}), put(o, std::uint8_t{rx.converged}), put(o, std::uint8_t{rx.read});
+        put(o, rx.iterations);
         put(o, rx.residual);
         put(o, bk);
         put(o, static_cast<std::uint64_t>(s.f.n)), put(o, static_cast<std::uint64_t>(s.bd.n));
@@ -93,6 +97,7 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
   s.thermal = r.get<double>(), s.bad_since = r.get<double>();
   s.roof_window = r.get<ForceWindow>(), s.shear_window = r.get<ForceWindow>();
   s.relaxation.applied = r.get<std::uint8_t>() != 0, s.relaxation.converged = r.get<std::uint8_t>() != 0;
+  s.relaxation.read = r.get<std::uint8_t>() != 0;
   s.relaxation.iterations = r.get<int>(), s.relaxation.residual = r.get<double>();
   bk = r.get<Bookkeeping>();
   const auto nf = r.get<std::uint64_t>(), nb = r.get<std::uint64_t>();
@@ -110,6 +115,55 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
     r.get_array(s.bd.rho_n, nb);
   }
 }
+
+template <int D>
+void save_packing(const std::filesystem::path& path, const Sim<D>& s, const std::string& key) {
+  write_file_atomic(
+      path,
+      [&](std::ostream& o) {
+        o.write(kPackingMagic, 8);
+        put(o, static_cast<std::uint32_t>(D));
+        put(o, static_cast<std::uint64_t>(key.size()));
+        o.write(key.data(), static_cast<std::streamsize>(key.size()));
+        const Relaxation& rx = s.relaxation;
+        put(o, std::uint8_t{rx.converged}), put(o, rx.iterations), put(o, rx.residual);
+        put(o, static_cast<std::uint64_t>(s.f.n));
+        for (int d = 0; d < D; ++d) put_array(o, s.f.x[d], s.f.n);
+        put_array(o, s.f.id, s.f.n);
+      },
+      true);
+}
+
+template <int D>
+bool load_packing(const std::filesystem::path& path, Sim<D>& s, const std::string& key) {
+  Reader r{std::ifstream(path, std::ios::binary), path, "packing state"};
+  if (!r.in) return false;
+  char magic[8];
+  r.in.read(magic, 8);
+  if (!r.in || std::memcmp(magic, kPackingMagic, 8) != 0)
+    throw InputError(where(path.string(), 0, "not a slosh packing state of this version"));
+  if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(D)) return false;
+  std::string k(r.get<std::uint64_t>(), '\0');
+  r.in.read(k.data(), static_cast<std::streamsize>(k.size()));
+  if (!r.in) throw InputError(where(path.string(), 0, "packing state is truncated or damaged"));
+  if (k != key) return false;
+  Relaxation rx;
+  rx.applied = true, rx.read = true;
+  rx.converged = r.get<std::uint8_t>() != 0, rx.iterations = r.get<int>(), rx.residual = r.get<double>();
+  if (r.get<std::uint64_t>() != s.f.n)
+    throw InputError(where(path.string(), 0, "packing state's particle count differs from this run's"));
+  for (int d = 0; d < D; ++d) r.get_array(s.f.x[d], s.f.n);
+  r.get_array(s.f.id, s.f.n);
+  if (r.in.peek() != std::char_traits<char>::eof())
+    throw InputError(where(path.string(), 0, "packing state has trailing bytes"));
+  s.relaxation = rx;
+  return true;
+}
+
+template void save_packing<2>(const std::filesystem::path&, const Sim<2>&, const std::string&);
+template void save_packing<3>(const std::filesystem::path&, const Sim<3>&, const std::string&);
+template bool load_packing<2>(const std::filesystem::path&, Sim<2>&, const std::string&);
+template bool load_packing<3>(const std::filesystem::path&, Sim<3>&, const std::string&);
 
 template void save_checkpoint<2>(const std::filesystem::path&, const Sim<2>&, const Bookkeeping&,
                                  const std::string&);

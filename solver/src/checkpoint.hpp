@@ -25,4 +25,13 @@ template <int D>
 void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& bk,
                      const std::string& fingerprint);
 
+/// The relaxed liquid (positions and ids, in the order relax() left them) under `key` (packing_key).
+template <int D>
+void save_packing(const std::filesystem::path& path, const Sim<D>& s, const std::string& key);
+/// Reads it into `s` (then call Sim::rest_state()) and returns true when `path` holds `key`; false when the
+/// file is missing or holds another key or dimension. Throws InputError if it is damaged or not a packing
+/// state.
+template <int D>
+bool load_packing(const std::filesystem::path& path, Sim<D>& s, const std::string& key);
+
 }  // namespace slosh::solver::detail

@@ -307,6 +307,21 @@ std::vector<ConfigField> run_fields() {
        .affects = Affects::Nothing,
        .study = StudyUse::PerCase,
        .study_note = "when the case's checkpoint was written for the same task input hash"},
+      {.name = "packing_state",
+       .member = &C::packing_state,
+       .json = "packing_state",
+       .help =
+           "relaxed packing: a file of the relaxed liquid state shared by runs of the same tank, fill, dx "
+           "and physics; read when it holds this run's, else relaxed and written there",
+       .also =
+           [](const C& c) {
+             require(c.packing_state.empty() || c.packing == "relaxed", "packing_state",
+                     "needs packing 'relaxed'");
+           },
+       // The state read is the one this run would relax to (packing_key; test_relaxed.cpp).
+       .affects = Affects::Nothing,
+       .study = StudyUse::PerCase,
+       .study_note = "OUT/packing/TANK-FILL.bin, written by the packing/TANK-FILL task the cases share"},
       {.name = "quiet",
        .member = &C::quiet,
        .json = "quiet",

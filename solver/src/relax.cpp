@@ -135,10 +135,14 @@ void Sim<D>::relax(int max_iterations) {
   relaxation.residual = best.residual;
   relaxation.applied = true;
   relaxation.converged = relaxation.residual <= tol;
-  // The state at t = 0: at rest, each particle at the hydrostatic density of its height (the Verlet step's
-  // n - 1 state the same), displacements counted from here.
+  rest_state();
+}
+
+template <int D>
+void Sim<D>::rest_state() {
+  // Each particle at the hydrostatic density of its height (the Verlet step's n - 1 state the same).
   for (std::size_t i = 0; i < f.n; ++i) {
-    f.rho[i] = f.rho_n[i] = hydrostatic_rho(depth - f.x[D - 1][i]);
+    f.rho[i] = f.rho_n[i] = hydrostatic_rho(model.depth - f.x[D - 1][i]);
     for (int d = 0; d < D; ++d) {
       f.v[d][i] = f.v_n[d][i] = 0.0;
       if (cfg.track_displacement) f.xi[d][i] = f.x[d][i];
@@ -149,5 +153,7 @@ void Sim<D>::relax(int max_iterations) {
 
 template void Sim<2>::relax(int);
 template void Sim<3>::relax(int);
+template void Sim<2>::rest_state();
+template void Sim<3>::rest_state();
 
 }  // namespace slosh::solver::detail

@@ -206,6 +206,7 @@ void RunFiles::write_run_json(const Sim<D>& sim, const RunSummary& s, const std:
     j["packing"].update({{"iterations", rx.iterations},
                          {"residual_m_s2", rx.residual},
                          {"converged", rx.converged},
+                         {"read_from_state_file", rx.read},
                          {"tolerance_m_s2", kRelaxTolerance * sim.p.g}});
   j["peaks"] = {{"eta_max_m", s.eta_max_m},
                 {"eta_abs_max_m", s.eta_abs_max_m},

@@ -105,7 +105,7 @@ RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::ato
     files.reopen(bk);
   } else {
     // Only a still surface has a rest state to relax to (an initial tilt is released from the lattice).
-    if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0) sim.relax();
+    if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0) detail::relaxed_start(sim);
     files.start();
   }
   auto ag = [&](double t) { return cfg.excitation.at(t + cfg.start); };

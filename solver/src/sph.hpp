@@ -105,6 +105,7 @@ inline constexpr int kRelaxMaxIterations = 60000;
 /// What the relaxed packing did (relax.cpp; run.json "packing").
 struct Relaxation {
   bool applied = false, converged = false;
+  bool read = false;      ///< read from SimulationConfig::packing_state, not relaxed in this run
   int iterations = 0;     ///< rate evaluations
   double residual = 0.0;  ///< the largest liquid acceleration left, m/s^2
 };
@@ -162,6 +163,9 @@ class Sim {
   /// load, then sets the state at t = 0 (at rest, hydrostatic densities); after max_iterations rate
   /// evaluations without converging, the state of the lowest residual seen.
   void relax(int max_iterations = kRelaxMaxIterations);
+  /// The state at t = 0 from the liquid's positions and ids (relax() ends with it; a packing state read
+  /// from a file starts with it): at rest, hydrostatic densities, displacements counted from here.
+  void rest_state();
   /// Tait inverted at the hydrostatic pressure rho0 g head (0 above the surface), kg/m^3.
   double hydrostatic_rho(double head) const;
   /// Shepard filter of the liquid densities (docs/solver.md section 1).
@@ -197,6 +201,11 @@ class Sim {
   template <class Arr>
   void permute(Arr& arr, double pad);
 };
+
+/// The relaxed start of a run (packing.cpp): relax(), or the state in cfg.packing_state when it holds this
+/// run's packing_key (else relax() and write it there).
+template <int D>
+void relaxed_start(Sim<D>& sim);
 
 template <int D>
 template <class Fn>

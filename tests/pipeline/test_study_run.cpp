@@ -168,3 +168,41 @@ TEST_CASE("study: the damping check's free decay runs and reports its period and
   fs::remove_all(out);
   for (const auto& f : {err, toml, fs::path(err.string() + ".out")}) fs::remove(f);
 }
+
+TEST_CASE("study: with a relaxed packing the cases of one tank and fill start from one relaxation") {
+  // The three-case study on the accurate formulation's relaxed packing, 0.3 s of each motion.
+  std::string text = slosh::read_text_file(fs::path(SLOSH_TEST_DATA) / "three-cases.toml");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"window = 1.0", "window = 0.3"},
+        {"alpha = 0.01", "alpha = 0.01\nformulation = \"accurate\"\npacking = \"relaxed\""}}) {
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+  }
+  const fs::path out = fresh("packing"), err = out.string() + ".err", toml = out.string() + ".toml";
+  slosh::write_text_atomic(toml, text);
+  const std::string args =
+      "study '" + toml.string() + "' --preset tests --quiet --only 'sph/*' --out '" + out.string() + "'";
+  REQUIRE(run_slosh(args, err) == 0);
+  const json m = json::parse(slosh::read_text_file(out / "manifest.json"));
+  const json& pk = m["tasks"]["packing/rect-67"];
+  CHECK(pk["status"] == "done");
+  CHECK(pk["outputs"]["read"] == false);
+  CHECK(pk["outputs"]["iterations"].get<int>() > 0);
+  int cases = 0;
+  for (const auto& [id, t] : m["tasks"].items()) {
+    if (id.rfind("sph/", 0) != 0) continue;
+    ++cases;
+    CAPTURE(id);
+    CHECK(t["status"] == "done");
+    const json run = json::parse(slosh::read_text_file(out / "cases" / id.substr(4) / "run.json"));
+    CHECK(run["packing"]["read_from_state_file"] == true);  // the packing task's key is each case's
+    CHECK(run["packing"]["iterations"] == pk["outputs"]["iterations"]);
+  }
+  CHECK(cases == 3);
+  // A second run reuses the relaxation with the cases.
+  REQUIRE(run_slosh(args, err) == 0);
+  const json again = json::parse(slosh::read_text_file(out / "manifest.json"));
+  CHECK(again["tasks"]["packing/rect-67"]["status"] == "reused");
+  fs::remove_all(out);
+  for (const auto& f : {err, toml, fs::path(err.string() + ".out")}) fs::remove(f);
+}

@@ -174,11 +174,13 @@ TEST_CASE("config: to_json names every field of SimulationConfig") {
   CHECK(config_fields().size() == field_count<SimulationConfig>());  // a row per field (config_fields.hpp)
   const auto j = c.to_json();
   CHECK(j.size() == field_count<SimulationConfig>() + 3);
-  // result_json drops the 7 fields that cannot change a result (threads, out_dir, resume, checkpoint_minutes,
-  // quiet, max_memory_fraction, formulation: the named set's own fields are hashed).
+  // result_json drops the 8 fields that cannot change a result (threads, out_dir, resume, checkpoint_minutes,
+  // quiet, max_memory_fraction, formulation: the named set's own fields are hashed; packing_state: the state
+  // read is the one the run would relax to, test_relaxed.cpp).
   const auto r = c.result_json();
-  CHECK(r.size() == j.size() - 7);
+  CHECK(r.size() == j.size() - 8);
   CHECK_FALSE(r.contains("formulation"));
+  CHECK_FALSE(r.contains("packing_state"));
   for (const char* k : {"probe_inset_m", "precision", "viscosity_wall_factor", "cylinder_liquid"})
     CHECK(r.contains(k));
 }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "probe_io.hpp"
+#include "slosh/common/io.hpp"
 #include "slosh/solver/config_fields.hpp"
 #include "sph.hpp"
 
@@ -126,4 +127,73 @@ TEST_CASE("relaxed packing: a relaxed run is the same on 1 and 2 threads, and re
   CHECK(packing(s1).at("converged") == true);
   CHECK(packing(sr) == packing(s1));  // the record survives the checkpoint
   for (const auto* s : {&s1, &s2, &sr}) std::filesystem::remove_all(s->run_json.parent_path());
+}
+
+TEST_CASE("relaxed packing: a run started from a shared packing state is the run that relaxed itself") {
+  auto cfg = [](const std::string& name) {
+    SimulationConfig c = rest_tank("relaxed");
+    c.duration = 0.06, c.output_dt = 0.005, c.checkpoint_minutes = 0, c.threads = 2;
+    c.excitation = Excitation::harmonic(0.2, 0.8);
+    c.out_dir = slosh::test::scratch_dir(name);
+    return c;
+  };
+  const auto record = [](const RunSummary& s) {
+    return nlohmann::json::parse(std::ifstream(s.run_json)).at("packing");
+  };
+  const auto state = slosh::test::scratch_dir("packing-state") / "state.bin";
+  std::filesystem::create_directories(state.parent_path());
+  const auto own = run_simulation(cfg("pk-own"));
+  auto shared = cfg("pk-write");
+  shared.packing_state = state;
+  const auto written = run_simulation(shared);  // no state yet: relaxes and writes it
+  shared.out_dir = slosh::test::scratch_dir("pk-read");
+  const auto read = run_simulation(shared);
+  CHECK(record(written).at("read_from_state_file") == false);
+  CHECK(record(read).at("read_from_state_file") == true);
+  for (const auto* s : {&written, &read}) {
+    CHECK(slosh::test::file_bytes(own.probes_csv) == slosh::test::file_bytes(s->probes_csv));
+    CHECK(slosh::test::file_bytes(own.health_csv) == slosh::test::file_bytes(s->health_csv));
+    CHECK(record(*s).at("iterations") == record(own).at("iterations"));
+    CHECK(record(*s).at("residual_m_s2") == record(own).at("residual_m_s2"));
+  }
+
+  SUBCASE("the key: the motion, window, probe lines and outputs do not enter it; the physics does") {
+    SimulationConfig other = shared;
+    other.excitation = Excitation::none(), other.start = 3.0, other.duration = 9.0, other.output_dt = 0.1;
+    other.probe_inset = 0.05, other.pressure_times = {0.5}, other.threads = 1;
+    CHECK(packing_key(other) == packing_key(shared));
+    for (auto change : {+[](SimulationConfig& c) { c.fill = 0.5; }, +[](SimulationConfig& c) { c.dx = 0.09; },
+                        +[](SimulationConfig& c) { c.alpha = 0.02; },
+                        +[](SimulationConfig& c) { c.wall_occupancy = "full"; }}) {
+      SimulationConfig changed = shared;
+      change(changed);
+      CHECK(packing_key(changed) != packing_key(shared));
+    }
+  }
+  SUBCASE("a state of another tank and fill is relaxed anew and replaced") {
+    SimulationConfig deeper = shared;
+    deeper.fill = 0.5, deeper.validate();
+    const PackingSummary first = prepare_packing(deeper), again = prepare_packing(deeper);
+    CHECK_FALSE(first.read);
+    CHECK(again.read);
+    CHECK(again.iterations == first.iterations);
+    CHECK(prepare_packing(shared).read == false);  // the file held the deeper tank's state
+  }
+  SUBCASE("a damaged state is an error naming the file; a lattice run cannot name one") {
+    const std::string bytes = slosh::test::file_bytes(state);
+    slosh::write_text_atomic(state, bytes.substr(0, bytes.size() / 2));
+    const std::string truncated = state.string() + ": packing state is truncated or damaged";
+    CHECK_THROWS_WITH_AS(run_simulation(shared), truncated.c_str(), slosh::InputError);
+    slosh::write_text_atomic(state, bytes + "x");
+    CHECK_THROWS_WITH_AS(run_simulation(shared), doctest::Contains("trailing bytes"), slosh::InputError);
+    slosh::write_text_atomic(state, "not a state");
+    CHECK_THROWS_WITH_AS(run_simulation(shared), doctest::Contains("not a slosh packing state"),
+                         slosh::InputError);
+    SimulationConfig lattice = rest_tank("lattice");
+    lattice.packing_state = state;
+    CHECK_THROWS_WITH_AS(lattice.validate(), doctest::Contains("packing_state: needs packing 'relaxed'"),
+                         slosh::InputError);
+  }
+  for (const auto* s : {&own, &written, &read}) std::filesystem::remove_all(s->run_json.parent_path());
+  std::filesystem::remove_all(state.parent_path());
 }

@@ -1,6 +1,7 @@
 // Stages per case: analytic/CASE (Veletsos modal history at the SPH probe's x), sph/CASE (the solver,
 // resumable from its checkpoint), compare/CASE (Pearson correlation and peaks); periods and
-// freedecay/TANK-FILL.
+// freedecay/TANK-FILL; with a relaxed packing packing/TANK-FILL, the state the cases of a tank and fill
+// share.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -68,6 +69,33 @@ solver::SimulationConfig base_config(const Tank& tank, double fill, const Solver
   c.probe_inset = s.probe_inset_h * c.smoothing_length();
   c.quiet = true;
   return c;
+}
+
+/// With solver.packing = "relaxed" the cases of one tank and fill start from one relaxed state, the
+/// packing/TANK-FILL task's (the relaxation depends on neither the motion nor the window:
+/// solver::packing_key).
+bool shares_packing(const Study& st) { return st.solver.config.packing == "relaxed"; }
+std::string packing_id(const StudyCase& k) { return "packing/" + k.tank + "-" + k.pct; }
+
+json run_packing(Context& c, const Study& st, const StudyCase& k) {
+  auto cfg = base_config(st.tank(k.tank).tank, k.fill, st.solver);
+  const std::string rel = packing_id(k) + ".bin";
+  cfg.packing_state = c.path(rel);
+  cfg.threads = c.threads();
+  std::error_code ec;
+  if (c.force()) fs::remove(cfg.packing_state, ec);
+  const auto s = solver::prepare_packing(cfg);
+  if (!s.converged)
+    c.warn(
+        fmt::format("{}: the relaxation stopped at its cap of {} iterations, {:.3g} m/s^2 left (tolerance "
+                    "{:.3g}); the cases start from the state of the lowest residual",
+                    packing_id(k), s.iterations, s.residual, s.tolerance));
+  return {{"files", {rel}},
+          {"iterations", s.iterations},
+          {"residual_m_s2", s.residual},
+          {"converged", s.converged},
+          {"read", s.read},
+          {"wall_s", s.wall_s}};
 }
 
 // Runs the solver in `rel_dir`, resuming from a checkpoint written for the same input hash; from scratch
@@ -163,6 +191,7 @@ json run_sph(Context& c, const Study& st, const StudyCase& k) {
   for (double t : st.solver.pressure_times)
     if (t <= w.duration) cfg.pressure_times.push_back(t);
   const std::string dir = "cases/" + k.id();
+  if (shares_packing(st)) cfg.packing_state = c.out_dir() / (packing_id(k) + ".bin");
   if (const std::string why = resolution_limit(cfg.tank.height - cfg.fill, cfg.smoothing_length(), cfg.dx);
       !why.empty())
     c.warn(why + ": the roof interacts with still water at this resolution");
@@ -364,6 +393,15 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
   const Study st = env.study;
   const json sin = solver_inputs(st);
   for (const auto& k : study_cases(st)) {
+    // Not in heavy_work(): a shard or rank that runs a case runs its packing task too (an upstream task).
+    if (shares_packing(st) && !g.contains(packing_id(k)))
+      g.add({.id = packing_id(k),
+             .kind = "packing",
+             .inputs = {{"key", json::parse(solver::packing_key(
+                                    base_config(st.tank(k.tank).tank, k.fill, st.solver)))}},
+             .version = "1",
+             .heavy = true,
+             .run = [st, k](Context& c) { return run_packing(c, st, k); }});
     const json base = {{"tank", st.tank(k.tank).tank.spec()}, {"fill", k.fill}, {"motion", k.motion}};
     json ain = base;
     ain["analytic"] = {{"modes", st.analytic.modes}, {"damping", st.analytic.damping}};
@@ -384,9 +422,11 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
     sph_in["solver"] = sin;
     // Every field of the solver's configuration (defaults included), not only the study's keys.
     sph_in["config"] = base_config(st.tank(k.tank).tank, k.fill, st.solver).result_json();
+    std::vector<std::string> sph_deps = {"motion/" + k.motion};
+    if (shares_packing(st)) sph_deps.push_back(packing_id(k));
     g.add({.id = "sph/" + k.id(),
            .kind = "sph",
-           .deps = {"motion/" + k.motion},
+           .deps = sph_deps,
            .inputs = sph_in,
            .version = "2",
            .heavy = true,

@@ -1,7 +1,8 @@
 #pragma once
 // Internal: the stages of `slosh study` as task factories on the generic runner (dag.hpp), and the small
 // helpers they share. Task ids: motion/NAME, spectrum/NAME, periods, freedecay/TANK-FILL,
-// analytic/CASE, sph/CASE, compare/CASE, table1..3, plot/figN, report. CASE = TANK-FILL%-MOTION.
+// packing/TANK-FILL (solver.packing = "relaxed"), analytic/CASE, sph/CASE, compare/CASE, table1..3,
+// plot/figN, report. CASE = TANK-FILL%-MOTION.
 #include <filesystem>
 #include <map>
 #include <string>

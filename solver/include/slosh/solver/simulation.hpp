@@ -137,6 +137,10 @@ struct SimulationConfig {
   /// Initial liquid arrangement: "lattice" (the paper's) | "relaxed" (moved to rest under its hydrostatic
   /// load before t = 0, docs/solver.md section 8; only a still surface: with an initial tilt the lattice).
   std::string packing = "lattice";
+  /// With packing "relaxed": a file of the relaxed liquid state that runs of the same tank, fill, resolution
+  /// and physics share (packing_key). Read when it holds this run's key; otherwise the run relaxes and
+  /// writes it (atomically). "" = relax in the run. A run started from it equals one that relaxed itself.
+  std::filesystem::path packing_state;
 
   // --- execution and output
   int threads = 0;  ///< 0 = all cores
@@ -233,5 +237,22 @@ struct RunSummary {
 /// particle and quantity; the last good checkpoint and the probes written so far are kept).
 RunSummary run_simulation(const SimulationConfig& config, const ProgressFn& progress = {},
                           std::atomic<bool>* cancel = nullptr);
+
+/// What a relaxed packing did (run.json "packing"; docs/solver.md section 8).
+struct PackingSummary {
+  bool converged = false;
+  bool read = false;       ///< read from config.packing_state (no relaxation run)
+  int iterations = 0;      ///< rate evaluations of the relaxation
+  double residual = 0.0;   ///< the largest liquid acceleration left, m/s^2
+  double tolerance = 0.0;  ///< m/s^2
+  double wall_s = 0.0;
+};
+/// The fields of `config` a relaxed packing depends on, as text: runs with the same key relax to the same
+/// state (their motion, window, outputs and execution settings may differ).
+std::string packing_key(const SimulationConfig& config);
+/// Makes config.packing_state hold the relaxed state of `config` (packing "relaxed", no initial tilt, a
+/// packing_state set): reads it when the file already holds this key, else relaxes and writes it. For a
+/// study's cases that share one tank and fill.
+PackingSummary prepare_packing(const SimulationConfig& config);
 
 }  // namespace slosh::solver
