@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
     std::printf("bytes_per_particle: %.1f\nmean_dt_s: %.4e\n", r.bytes_per_particle, mean_dt);
     // Projected wall time of one paper case: 20 s of motion at the measured steps/s and mean time step.
     std::printf("projected_case_hours: %.2f\n", 20.0 / mean_dt / sps / 3600.0);
+    if (r.relaxed)  // before the steps; a study relaxes once per tank and fill, for all its motions
+      std::printf("relaxation_s: %.3f\nrelaxation_iterations: %d\nrelaxation_converged: %d\n", r.relax_s,
+                  r.relax_iterations, r.relax_converged ? 1 : 0);
     if (c.formulation != "paper") {
       auto pc = paper;
       pc.formulation = "paper";

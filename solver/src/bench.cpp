@@ -56,6 +56,13 @@ BenchReport bench(const SimulationConfig& cfg, int steps) {
   r.steps = steps;
   r.threads = max_threads();
   r.compaction = detail::to_string(sim.p.compaction);
+  if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0) {
+    const auto r0 = std::chrono::steady_clock::now();
+    sim.relax();
+    r.relax_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+    r.relaxed = true, r.relax_converged = sim.relaxation.converged;
+    r.relax_iterations = sim.relaxation.iterations;
+  }
   auto ag = [&](double t) { return cfg.excitation.at(t + cfg.start); };
   sim.advance(sim.dt, ag(sim.t), ag(sim.t + 0.5 * sim.dt));  // warm-up (first_dt)
   sim.dt = sim.cfl_dt();

@@ -35,7 +35,11 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       // c0 = 15 sqrt(gD): hydrostatic density variation gD/c0^2 = 0.44 %; a sloshing speed of 0.1 c0 (6.6
       // m/s at D = 2 m) adds 1 % (Monaghan 1994).
       {"coefsound", "15"},
-      {"alpha", "0.01"},
+      // 3D: the relaxed packing, on which alpha = 0.01 doubles the first mode's damping (0.037 against
+      // 0.025 at L/dx 15) and 0.0025 meets the pulse, harmonic, rest and Kobe targets (docs/solver.md section
+      // 8, "The relaxed packing at a smaller alpha"). 2D starts from the lattice (its relaxation does not
+      // converge), where 0.01 meets the L/dx 60 bounds.
+      {"alpha", dim == 3 ? "0.0025" : "0.01"},
       {"viscosity_wall_factor", "0"},  // free slip
       {"delta", "0.1"},
       {"density_diffusion", "fourtakas"},
@@ -55,6 +59,9 @@ std::vector<FormulationSetting> formulation_settings(std::string_view name, int 
       // published they hold a resting box's liquid down by 1.2 % of its weight at the contact line, and a
       // relaxed packing does not converge (walls.cpp; docs/solver.md section 8, "The contact line").
       {"wall_occupancy", "liquid"},
+      // A still 3D tank started from the lattice moves at 0.022-0.037 sqrt(gD) (its surface and contact
+      // lines are out of balance at this h); relaxed, below 1e-3 (relax.cpp).
+      {"packing", dim == 3 ? "relaxed" : "lattice"},
   };
 }
 

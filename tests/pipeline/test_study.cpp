@@ -104,14 +104,15 @@ TEST_CASE("study: solver.formulation applies its settings where no layer gave th
     const auto& q = parse_study_text(paper_terms, "s.toml", {.preset = preset}).solver.config;
     CHECK(q.kernel == "wendland-c2");
     CHECK(q.coefsound == 15.0);
-    CHECK(q.alpha == 0.01);
+    CHECK(q.alpha == 0.0025);  // 3D: the set on its relaxed packing
+    CHECK(q.packing == "relaxed");
     CHECK(q.delta == 0.1);
     CHECK(q.density_diffusion == "fourtakas");
     CHECK(q.wall_impedance == 64.0);
   }
   s = parse_study_text(kMinimal, "s.toml", {.preset = "paper-accurate"});
   CHECK(s.solver.config.boundary == "adami");
-  CHECK(s.solver.config.alpha == 0.01);
+  CHECK(s.solver.config.alpha == 0.0025);
   CHECK(s.solver.config.dx == 0.05);
   for (const char* preset : {"paper", "quick-paper"}) {
     CAPTURE(preset);

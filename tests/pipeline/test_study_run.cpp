@@ -170,11 +170,13 @@ TEST_CASE("study: the damping check's free decay runs and reports its period and
 }
 
 TEST_CASE("study: with a relaxed packing the cases of one tank and fill start from one relaxation") {
-  // The three-case study on the accurate formulation's relaxed packing, 0.3 s of each motion.
+  // The three-case study on the accurate formulation's relaxed packing, 0.3 s of each motion, and its damping
+  // check: a resonant pulse from the same relaxed state (the lattice's tilted state is not at rest).
   std::string text = slosh::read_text_file(fs::path(SLOSH_TEST_DATA) / "three-cases.toml");
   for (const auto& [from, to] :
        {std::pair<std::string, std::string>{"window = 1.0", "window = 0.3"},
-        {"alpha = 0.01", "alpha = 0.01\nformulation = \"accurate\"\npacking = \"relaxed\""}}) {
+        {"alpha = 0.01", "alpha = 0.01\nformulation = \"accurate\"\npacking = \"relaxed\""},
+        {"damping_check = false", "damping_check = true\nfree_decay_duration = 3.0"}}) {
     REQUIRE(text.find(from) != std::string::npos);
     text.replace(text.find(from), from.size(), to);
   }
@@ -199,10 +201,21 @@ TEST_CASE("study: with a relaxed packing the cases of one tank and fill start fr
     CHECK(run["packing"]["iterations"] == pk["outputs"]["iterations"]);
   }
   CHECK(cases == 3);
-  // A second run reuses the relaxation with the cases.
-  REQUIRE(run_slosh(args, err) == 0);
+  // The damping check then reuses the relaxation: two cycles of 0.02 g at T1, 3 s of decay after them.
+  std::string decay = args;
+  decay.replace(decay.find("'sph/*'"), 7, "'freedecay/*'");
+  REQUIRE(run_slosh(decay, err) == 0);
   const json again = json::parse(slosh::read_text_file(out / "manifest.json"));
   CHECK(again["tasks"]["packing/rect-67"]["status"] == "reused");
+  const json& fd = again["tasks"]["freedecay/rect-67"]["outputs"];
+  CHECK(fd["start"] == "pulse");
+  const double T1 = fd["period_linear_s"].get<double>();
+  CHECK(fd["duration_s"].get<double>() == doctest::Approx(3.0 + 2 * T1).epsilon(1e-12));
+  CHECK(fd["from_s"].get<double>() == doctest::Approx(2.5 * T1).epsilon(1e-12));
+  CHECK_FALSE(fd.contains("crossings"));  // no tilt to release
+  const json frun = json::parse(slosh::read_text_file(out / "freedecay/rect-67/run.json"));
+  CHECK(frun["packing"]["read_from_state_file"] == true);
+  CHECK(frun["config"]["initial_tilt_m"] == 0.0);
   fs::remove_all(out);
   for (const auto& f : {err, toml, fs::path(err.string() + ".out")}) fs::remove(f);
 }

@@ -31,7 +31,7 @@ TEST_CASE("accurate: the named formulation sets its fields, except those given e
   CHECK(c.shepard_every == 0);
   CHECK(c.coefsound == 15.0);
   CHECK(c.coefh == 0.92);           // the paper's h = 1.59 dx in 3D
-  CHECK(c.packing == "lattice");    // relaxed: an option (docs/solver.md section 8)
+  CHECK(c.packing == "relaxed");    // 3D (docs/solver.md section 8)
   CHECK(c.boundary_layers == 3);    // ceil(2h/dx - 1/2): the layers liquid on the wall surface reaches
   CHECK(c.wall_impedance == 64.0);  // on the approach of liquid closer than dx to a wall particle
   CHECK(std::none_of(applied.begin(), applied.end(), [](const auto& s) { return s.field == "alpha"; }));
@@ -40,6 +40,12 @@ TEST_CASE("accurate: the named formulation sets its fields, except those given e
   d.dim = 2, d.formulation = "accurate";
   apply_formulation(d, [](std::string_view) { return false; });
   CHECK(d.smoothing_length() == doctest::Approx(0.92 * std::sqrt(3.0) * d.dx).epsilon(1e-12));  // 2D too
+  CHECK(d.packing == "lattice");  // 2D: its relaxation does not converge; the lattice at alpha 0.01
+  CHECK(d.alpha == 0.01);
+  SimulationConfig e;
+  e.formulation = "accurate";
+  apply_formulation(e, [](std::string_view) { return false; });
+  CHECK(e.alpha == 0.0025);  // 3D, on the relaxed packing
   // The set changes nothing computed by itself: result_json (every hash) does not hold it; run.json does.
   CHECK(c.to_json().at("formulation") == "accurate");
   CHECK_FALSE(c.result_json().contains("formulation"));

@@ -82,14 +82,25 @@ void motions_section(std::ostream& o, const Context& c, const Study& st) {
   o << "</table>\n";
 }
 
-/// The free-decay check's period against linear theory and its damping by the four estimates
-/// (stage_cases.cpp, free_decay_measure).
+/// The free-decay check's period against linear theory and its damping by the four estimates (three after
+/// a pulse; stage_periods.cpp, free_decay_measure).
 std::string damping_paragraph(const std::string& id, const json& u, double analytic_damping) {
   const auto val = [&](const char* key, int digits) {
     return u.contains(key) ? num(u[key].get<double>(), digits) : std::string("—");
   };
   const std::string err =
       u.contains("period_error") ? fmt::format("{:+.1f} %", 100 * u["period_error"].get<double>()) : "—";
+  if (u.value("start", "tilt") == "pulse")
+    return fmt::format(
+        "<p><b>Measured numerical damping</b> ({}): a resonant pulse of {} cycles of {} g at the linear "
+        "first-mode period from the relaxed rest state, then free decay, {} s in all, with these settings: "
+        "period {} s against the linear {} s (error {}) and damping ratio {} of critical from a "
+        "damped-sinusoid fit to the base shear, {} from the same fit to the wall elevation, {} from the "
+        "decrement of the sloshing energy (all from {:.2f} s on, half a period after the pulse; water: "
+        "0.005; the analytic model uses {}).</p>\n",
+        html_escape(id), u.value("pulse_cycles", 0), u.value("pulse_a0_g", 0.0), u.value("duration_s", 0.0),
+        val("period_s", 4), val("period_linear_s", 4), err, val("damping_shear_fit", 4),
+        val("damping_eta_fit", 4), val("damping_energy", 4), u.value("from_s", 0.0), analytic_damping);
   return fmt::format(
       "<p><b>Measured numerical damping</b> ({}): free decay of a {} m first-mode tilt over {} s with these "
       "settings: period {} s against the linear {} s (error {}); damping ratio {} of critical from the "

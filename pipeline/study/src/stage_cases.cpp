@@ -1,7 +1,6 @@
 // Stages per case: analytic/CASE (Veletsos modal history at the SPH probe's x), sph/CASE (the solver,
-// resumable from its checkpoint), compare/CASE (Pearson correlation and peaks); periods and
-// freedecay/TANK-FILL; with a relaxed packing packing/TANK-FILL, the state the cases of a tank and fill
-// share.
+// resumable from its checkpoint), compare/CASE (Pearson correlation and peaks); the solver configuration and
+// run shared with stage_periods.cpp.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -16,6 +15,55 @@
 
 namespace slosh::pipeline::detail {
 namespace fs = std::filesystem;
+
+solver::SimulationConfig base_config(const Tank& tank, double fill, const SolverSettings& s) {
+  solver::SimulationConfig c = s.config;
+  c.tank = tank;
+  c.fill = fill;
+  c.probe_inset = s.probe_inset_h * c.smoothing_length();
+  c.quiet = true;
+  return c;
+}
+
+solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const std::string& rel_dir) {
+  const fs::path dir = c.out_dir() / rel_dir;
+  fs::create_directories(dir);
+  const fs::path stamp = dir / "inputs_hash.txt";
+  std::error_code ec;
+  const bool same = fs::exists(stamp, ec) && read_text_file(stamp) == c.input_hash();
+  cfg.resume = !c.force() && same && fs::exists(dir / "checkpoint.bin", ec);
+  if (!cfg.resume) {
+    fs::remove(dir / "checkpoint.bin", ec);
+    write_text_atomic(stamp, c.input_hash());
+  }
+  cfg.out_dir = dir;
+  cfg.threads = c.threads();
+  cfg.validate();
+  const auto progress = [&](const solver::Progress& p) { c.progress(p.t, p.duration, "s"); };
+  solver::RunSummary summary;
+  try {
+    summary = solver::run_simulation(cfg, progress, c.cancel_flag());
+  } catch (const InputError& e) {
+    if (!cfg.resume) throw;
+    c.warn(fmt::format("cannot resume from {}: {}; starting the case again from t = 0", rel_dir, e.what()));
+    fs::remove(dir / "checkpoint.bin", ec);
+    cfg.resume = false;
+    summary = solver::run_simulation(cfg, progress, c.cancel_flag());
+  }
+  if (summary.status == solver::RunStatus::Interrupted)
+    throw CancelledError(
+        fmt::format("interrupted at t = {:.2f} s of {:.2f} s; checkpoint written, the next run resumes",
+                    summary.t_end, cfg.duration));
+  return summary;
+}
+
+json solver_inputs(const Study& st) {
+  json j = st.settings_json();
+  json s = json::object();
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key().rfind("solver.", 0) == 0 && it.key() != "solver.concurrent_cases") s[it.key()] = it.value();
+  return s;
+}
 
 namespace {
 
@@ -58,78 +106,6 @@ TimeSeries slice(const TimeSeries& a, const Window& w) {
   const auto n = static_cast<std::size_t>(std::llround(w.duration / a.dt)) + 1;
   for (std::size_t i = i0; i < std::min(a.size(), i0 + n); ++i) s.values.push_back(a.values[i]);
   return s;
-}
-
-/// The study's solver configuration for one tank and fill: every solver.NAME key (SolverSettings::config),
-/// the probe lines from solver.probe_inset_h; the stages add the motion, window and pressure times.
-solver::SimulationConfig base_config(const Tank& tank, double fill, const SolverSettings& s) {
-  solver::SimulationConfig c = s.config;
-  c.tank = tank;
-  c.fill = fill;
-  c.probe_inset = s.probe_inset_h * c.smoothing_length();
-  c.quiet = true;
-  return c;
-}
-
-/// With solver.packing = "relaxed" the cases of one tank and fill start from one relaxed state, the
-/// packing/TANK-FILL task's (the relaxation depends on neither the motion nor the window:
-/// solver::packing_key).
-bool shares_packing(const Study& st) { return st.solver.config.packing == "relaxed"; }
-std::string packing_id(const StudyCase& k) { return "packing/" + k.tank + "-" + k.pct; }
-
-json run_packing(Context& c, const Study& st, const StudyCase& k) {
-  auto cfg = base_config(st.tank(k.tank).tank, k.fill, st.solver);
-  const std::string rel = packing_id(k) + ".bin";
-  cfg.packing_state = c.path(rel);
-  cfg.threads = c.threads();
-  std::error_code ec;
-  if (c.force()) fs::remove(cfg.packing_state, ec);
-  const auto s = solver::prepare_packing(cfg);
-  if (!s.converged)
-    c.warn(
-        fmt::format("{}: the relaxation stopped at its cap of {} iterations, {:.3g} m/s^2 left (tolerance "
-                    "{:.3g}); the cases start from the state of the lowest residual",
-                    packing_id(k), s.iterations, s.residual, s.tolerance));
-  return {{"files", {rel}},
-          {"iterations", s.iterations},
-          {"residual_m_s2", s.residual},
-          {"converged", s.converged},
-          {"read", s.read},
-          {"wall_s", s.wall_s}};
-}
-
-// Runs the solver in `rel_dir`, resuming from a checkpoint written for the same input hash; from scratch
-// under --force, or when the files beside the checkpoint no longer match it (a damaged case).
-solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const std::string& rel_dir) {
-  const fs::path dir = c.out_dir() / rel_dir;
-  fs::create_directories(dir);
-  const fs::path stamp = dir / "inputs_hash.txt";
-  std::error_code ec;
-  const bool same = fs::exists(stamp, ec) && read_text_file(stamp) == c.input_hash();
-  cfg.resume = !c.force() && same && fs::exists(dir / "checkpoint.bin", ec);
-  if (!cfg.resume) {
-    fs::remove(dir / "checkpoint.bin", ec);
-    write_text_atomic(stamp, c.input_hash());
-  }
-  cfg.out_dir = dir;
-  cfg.threads = c.threads();
-  cfg.validate();
-  const auto progress = [&](const solver::Progress& p) { c.progress(p.t, p.duration, "s"); };
-  solver::RunSummary summary;
-  try {
-    summary = solver::run_simulation(cfg, progress, c.cancel_flag());
-  } catch (const InputError& e) {
-    if (!cfg.resume) throw;
-    c.warn(fmt::format("cannot resume from {}: {}; starting the case again from t = 0", rel_dir, e.what()));
-    fs::remove(dir / "checkpoint.bin", ec);
-    cfg.resume = false;
-    summary = solver::run_simulation(cfg, progress, c.cancel_flag());
-  }
-  if (summary.status == solver::RunStatus::Interrupted)
-    throw CancelledError(
-        fmt::format("interrupted at t = {:.2f} s of {:.2f} s; checkpoint written, the next run resumes",
-                    summary.t_end, cfg.duration));
-  return summary;
 }
 
 json run_analytic(Context& c, const Study& st, const StudyCase& k) {
@@ -191,7 +167,7 @@ json run_sph(Context& c, const Study& st, const StudyCase& k) {
   for (double t : st.solver.pressure_times)
     if (t <= w.duration) cfg.pressure_times.push_back(t);
   const std::string dir = "cases/" + k.id();
-  if (shares_packing(st)) cfg.packing_state = c.out_dir() / (packing_id(k) + ".bin");
+  if (shares_packing(st)) cfg.packing_state = c.out_dir() / packing_file(st, k.tank, k.fill);
   if (const std::string why = resolution_limit(cfg.tank.height - cfg.fill, cfg.smoothing_length(), cfg.dx);
       !why.empty())
     c.warn(why + ": the roof interacts with still water at this resolution");
@@ -222,33 +198,6 @@ json run_sph(Context& c, const Study& st, const StudyCase& k) {
           {"ke_max_J_per_kg", s.ke_max_J_per_kg},
           {"window_start_s", w.start},
           {"window_s", w.duration}};
-}
-
-/// The study's SPH free-decay runs (tank name, fill): every tank at every period fill with
-/// periods.sph_free_decay, else with periods.damping_check the first tank at the first case fill, else none.
-/// The period tasks, the work estimate and the preflight all take this one list.
-std::vector<std::pair<std::string, double>> free_decay_runs(const Study& st) {
-  std::vector<std::pair<std::string, double>> runs;
-  if (st.periods.sph_free_decay) {
-    for (const auto& t : st.tanks)
-      for (double f : st.period_fills) runs.emplace_back(t.name, f);
-  } else if (st.periods.damping_check) {
-    runs.emplace_back(st.tanks.front().name, st.case_fills.front());
-  }
-  return runs;
-}
-
-/// A free-decay run: the case settings released from the tilt periods.free_decay_amplitude, no motion.
-solver::SimulationConfig free_decay_config(const Study& st, const std::string& tank, double fill) {
-  auto cfg = base_config(st.tank(tank).tank, fill, st.solver);
-  cfg.initial_tilt = st.periods.free_decay_amplitude;
-  cfg.duration = st.periods.free_decay_duration;
-  cfg.excitation = solver::Excitation::none();
-  return cfg;
-}
-
-std::string free_decay_id(const Study& st, const std::string& tank, double fill) {
-  return "freedecay/" + tank + "-" + fill_percent(st.tank(tank).tank, fill);
 }
 
 json run_compare(Context& c, const Study& st, const StudyCase& k) {
@@ -314,94 +263,13 @@ json run_compare(Context& c, const Study& st, const StudyCase& k) {
           {"window_s", t.empty() ? 0.0 : t.back()}};
 }
 
-/// Period and damping of a released tilt: the zero-crossing fit the verification cases use
-/// (fit_released_tilt), its error against the linear period T1, and the three estimates of docs/solver.md
-/// section 8 that do not rest on one probe's crossings (damped-sinusoid fits to the base shear and to the
-/// antisymmetric wall elevation, the sloshing energy's decrement), all from T1/2 on.
-json free_decay_measure(const analysis::Probes& p, double T1) {
-  const auto fit = analysis::fit_released_tilt(p, T1);
-  json out = {{"crossings", fit.crossings.size()}, {"peaks", fit.peak_a.size()}, {"period_linear_s", T1}};
-  if (std::isfinite(fit.period)) out["period_s"] = fit.period, out["period_error"] = fit.period / T1 - 1;
-  if (std::isfinite(fit.damping)) out["damping_ratio"] = fit.damping;
-  const auto e = analysis::estimate_damping(p, 0.5 * T1, std::isfinite(fit.period) ? fit.period : T1,
-                                            std::isfinite(fit.damping) ? fit.damping : 0.01);
-  const auto put = [&](const char* key, double v) {
-    if (std::isfinite(v)) out[key] = v;
-  };
-  put("damping_shear_fit", e.shear.converged ? e.shear.damping : analysis::kNaN);
-  put("damping_eta_fit", e.eta.converged ? e.eta.damping : analysis::kNaN);
-  put("damping_energy", e.energy.damping);
-  return out;
-}
-
-json run_free_decay(Context& c, const Study& st, const std::string& tank, double fill) {
-  const auto cfg = free_decay_config(st, tank, fill);
-  const std::string dir = free_decay_id(st, tank, fill);
-  run_solver(c, cfg, dir);
-  const double T1 = analytic::sloshing_modes(cfg.tank, fill, 1).at(0).period;
-  json m = free_decay_measure(analysis::read_probes(c.out_dir() / (dir + "/probes.csv")), T1);
-  m["files"] = {dir + "/probes.csv"};
-  m["tank"] = tank;
-  m["fill_m"] = fill;
-  m["amplitude_m"] = cfg.initial_tilt;
-  m["duration_s"] = cfg.duration;
-  return m;
-}
-
-json solver_inputs(const Study& st) {
-  json j = st.settings_json();
-  json s = json::object();
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key().rfind("solver.", 0) == 0 && it.key() != "solver.concurrent_cases") s[it.key()] = it.value();
-  return s;
-}
-
 }  // namespace
-
-void add_period_tasks(TaskGraph& g, const StageEnv& env) {
-  const Study st = env.study;
-  json in = {{"fills", st.period_fills}, {"tanks", json::array()}};
-  for (const auto& t : st.tanks) in["tanks"].push_back(t.tank.spec());
-  g.add({.id = "periods", .kind = "periods", .inputs = in, .run = [st](Context&) {
-           json out = json::object();
-           for (const auto& t : st.tanks)
-             for (double f : st.period_fills)
-               out[t.name][fill_percent(t.tank, f)] = analytic::sloshing_modes(t.tank, f, 1).at(0).period;
-           return json{{"analytic", out}};
-         }});
-  json sin = solver_inputs(st);
-  sin.erase("solver.window");
-  sin.erase("solver.window_start");
-  sin.erase("solver.pressure_times");
-  for (const auto& [tank, fill] : free_decay_runs(st)) {
-    json fin = {{"solver", sin},
-                {"config", base_config(st.tank(tank).tank, fill, st.solver).result_json()},
-                {"tank", st.tank(tank).tank.spec()},
-                {"fill", fill},
-                {"amplitude", st.periods.free_decay_amplitude},
-                {"duration", st.periods.free_decay_duration}};
-    g.add({.id = free_decay_id(st, tank, fill),
-           .kind = "freedecay",
-           .inputs = fin,
-           .version = "2",
-           .heavy = true,
-           .run = [st, tank = tank, fill = fill](Context& c) { return run_free_decay(c, st, tank, fill); }});
-  }
-}
 
 void add_case_tasks(TaskGraph& g, const StageEnv& env) {
   const Study st = env.study;
   const json sin = solver_inputs(st);
   for (const auto& k : study_cases(st)) {
-    // Not in heavy_work(): a shard or rank that runs a case runs its packing task too (an upstream task).
-    if (shares_packing(st) && !g.contains(packing_id(k)))
-      g.add({.id = packing_id(k),
-             .kind = "packing",
-             .inputs = {{"key", json::parse(solver::packing_key(
-                                    base_config(st.tank(k.tank).tank, k.fill, st.solver)))}},
-             .version = "1",
-             .heavy = true,
-             .run = [st, k](Context& c) { return run_packing(c, st, k); }});
+    if (shares_packing(st)) add_packing_task(g, st, k.tank, k.fill);
     const json base = {{"tank", st.tank(k.tank).tank.spec()}, {"fill", k.fill}, {"motion", k.motion}};
     json ain = base;
     ain["analytic"] = {{"modes", st.analytic.modes}, {"damping", st.analytic.damping}};
@@ -423,7 +291,7 @@ void add_case_tasks(TaskGraph& g, const StageEnv& env) {
     // Every field of the solver's configuration (defaults included), not only the study's keys.
     sph_in["config"] = base_config(st.tank(k.tank).tank, k.fill, st.solver).result_json();
     std::vector<std::string> sph_deps = {"motion/" + k.motion};
-    if (shares_packing(st)) sph_deps.push_back(packing_id(k));
+    if (shares_packing(st)) sph_deps.push_back(packing_id(st, k.tank, k.fill));
     g.add({.id = "sph/" + k.id(),
            .kind = "sph",
            .deps = sph_deps,
@@ -477,9 +345,11 @@ WorkEstimate heavy_work(const Study& st, const TaskGraph& g) {
   for (const auto& k : study_cases(st))
     if (g.contains("sph/" + k.id()))
       w["sph/" + k.id()] = steps(base_config(st.tank(k.tank).tank, k.fill, st.solver), window);
-  for (const auto& [tank, fill] : free_decay_runs(st))
-    if (const auto id = free_decay_id(st, tank, fill); g.contains(id))
-      w[id] = steps(free_decay_config(st, tank, fill), st.periods.free_decay_duration);
+  for (const auto& [tank, fill] : free_decay_runs(st)) {
+    const auto id = free_decay_id(st, tank, fill);
+    const auto c = free_decay_config(st, tank, fill);
+    if (g.contains(id)) w[id] = steps(c, c.duration);
+  }
   return w;
 }
 

@@ -11,6 +11,7 @@
 #include "slosh/pipeline/analysis.hpp"
 #include "slosh/pipeline/dag.hpp"
 #include "slosh/pipeline/study.hpp"
+#include "slosh/solver/simulation.hpp"
 
 namespace slosh::pipeline::detail {
 
@@ -34,6 +35,32 @@ struct StudyCase {
   std::string id() const { return tank + "-" + pct + "-" + motion; }
 };
 std::vector<StudyCase> study_cases(const Study& s);
+
+/// The study's solver configuration for one tank and fill: every solver.NAME key (SolverSettings::config),
+/// the probe lines from solver.probe_inset_h; the stages add the motion, window and pressure times.
+solver::SimulationConfig base_config(const Tank& tank, double fill, const SolverSettings& s);
+/// Runs the solver in OUT/rel_dir, resuming from a checkpoint written for the same input hash; from scratch
+/// under --force, or when the files beside the checkpoint no longer match it (a damaged case).
+solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const std::string& rel_dir);
+/// The study's solver.* settings (the SPH tasks' hashed inputs).
+json solver_inputs(const Study& st);
+
+/// With solver.packing = "relaxed" the runs of one tank and fill start from one relaxed state, the
+/// packing/TANK-FILL task's file OUT/packing_file() (the relaxation depends on neither the motion nor the
+/// window: solver::packing_key); add_packing_task adds that task once.
+bool shares_packing(const Study& st);
+std::string packing_id(const Study& st, const std::string& tank, double fill);
+std::string packing_file(const Study& st, const std::string& tank, double fill);
+void add_packing_task(TaskGraph& g, const Study& st, const std::string& tank, double fill);
+
+/// The study's SPH free-decay runs (tank name, fill): every tank at every period fill with
+/// periods.sph_free_decay, else with periods.damping_check the first tank at the first case fill, else none.
+/// The period tasks, the work estimate and the preflight all take this one list.
+std::vector<std::pair<std::string, double>> free_decay_runs(const Study& st);
+/// A free-decay run: the case settings released from the tilt periods.free_decay_amplitude, no motion; with
+/// a relaxed packing (which has no tilted rest state) a resonant pulse from rest instead (stage_periods.cpp).
+solver::SimulationConfig free_decay_config(const Study& st, const std::string& tank, double fill);
+std::string free_decay_id(const Study& st, const std::string& tank, double fill);
 
 /// The stages (each adds its tasks; ids as in the header comment).
 void add_motion_tasks(TaskGraph& g, const StageEnv& env);

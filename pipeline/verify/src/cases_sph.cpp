@@ -35,15 +35,20 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   // bottom_force_N is the vertical force of the liquid on the bottom (negative: downward).
   const double pb = -r.health.bottom_force.back() / area;
   const bool accurate = r.config.formulation == "accurate";
+  // The accurate set starts a 3D tank from its relaxed packing; from the lattice the case reports.
+  const bool lattice3 = accurate && r.config.dim == 3 && r.config.packing == "lattice";
   out.rows.push_back(rel_row(fmt::format("mean bottom pressure at t = {} s", r.probes.t.back()), pb,
                              rho0 * g * D, accurate ? 0.01 : 0.02, "Pa",
                              accurate ? "rho0 g D (hydrostatics); tolerance docs/solver.md §8 (accurate)"
                                       : "rho0 g D (hydrostatics); tolerance docs/solver.md §6 test 3"));
   if (accurate) {
     const double vmax = *std::max_element(r.health.max_speed.begin(), r.health.max_speed.end());
+    const std::string speed =
+        fmt::format("max liquid speed over {} s at rest / sqrt(g D)", r.probes.t.back());
     out.rows.push_back(
-        max_row(fmt::format("max liquid speed over {} s at rest / sqrt(g D)", r.probes.t.back()),
-                vmax / std::sqrt(g * D), 1e-3, "", "docs/solver.md §8 (accurate): 1e-3"));
+        lattice3 ? info_row(speed, vmax / std::sqrt(g * D), 1e-3, "",
+                            "docs/solver.md §8 (accurate): 1e-3, reported (from the lattice)")
+                 : max_row(speed, vmax / std::sqrt(g * D), 1e-3, "", "docs/solver.md §8 (accurate): 1e-3"));
     double late = 0;  // over the last second: how far the settling has decayed
     for (std::size_t i = 0; i < r.health.t.size(); ++i)
       if (r.health.t[i] >= r.health.t.back() - 1.0) late = std::max(late, r.health.max_speed[i]);
@@ -106,17 +111,18 @@ CaseOutput run_rest(const CaseEnv& env, const std::string& id) {
   return out;
 }
 
-/// `formulation` "accurate": that set (its kernel), 10 s (docs/solver.md §8); otherwise `kernel`, 2 s.
+/// `formulation` "accurate": that set (its kernel and packing, or `packing`), 10 s (docs/solver.md §8);
+/// otherwise `kernel`, 2 s.
 Case rest_case(const std::string& cid, const std::string& tank, double fill, int dim, double dx,
                const std::string& kernel = "cubic-spline", const std::string& formulation = "paper",
-               const std::string& packing = "lattice") {
+               const std::string& packing = "") {
   const bool accurate = formulation == "accurate";
   auto cfg = config(tank, fill, dim, dx, accurate ? 10.0 : 2.0);
   cfg.kernel = kernel;
   cfg.formulation = formulation;
   solver::apply_formulation(cfg, [](std::string_view) { return false; });
-  cfg.packing = packing;
-  const bool relaxed = packing == "relaxed";
+  if (!packing.empty()) cfg.packing = packing;
+  const bool relaxed = cfg.packing == "relaxed";
   cfg.track_displacement = true;
   cfg.pressure_times = {cfg.duration};
   const std::string id = sim_id(cfg, "rest") + (accurate ? "-accurate" : "") + (relaxed ? "-relaxed" : "");
@@ -129,10 +135,14 @@ Case rest_case(const std::string& cid, const std::string& tank, double fill, int
       relaxed ? fmt::format(", relaxed initial packing at h = {:.2f} dx", cfg.smoothing_length() / cfg.dx)
               : "");
   c.sims = {{id, cfg}};
-  c.settings = {{"tank", tank},         {"fill_m", fill},
-                {"dim", dim},           {"dx_m", dx},
-                {"kernel", cfg.kernel}, {"formulation", formulation},
-                {"packing", packing},   {"duration_s", cfg.duration}};
+  c.settings = {{"tank", tank},
+                {"fill_m", fill},
+                {"dim", dim},
+                {"dx_m", dx},
+                {"kernel", cfg.kernel},
+                {"formulation", formulation},
+                {"packing", cfg.packing},
+                {"duration_s", cfg.duration}};
   c.run = [id](const CaseEnv& env) { return run_rest(env, id); };
   return c;
 }
@@ -328,19 +338,18 @@ std::vector<Case> sph_cases(Level level) {
   cs.push_back(rest_case("sph.box3d.hydrostatic", box3r, 0.7, 3, 0.1, "wendland-c2"));
   cs.push_back(rest_case("sph.cyl3d.hydrostatic", cylr, 0.7, 3, 0.1, "wendland-c2"));
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
-  // sqrt(gD)). From the relaxed packing (an option, not in the set: it doubles the sloshing damping): in
-  // quick the study's own tanks at dx 0.2 m (80-95 s each, verify quick), in full also these small ones
-  // at dx 0.1 m. From the lattice they fail (0.022 and 0.037 sqrt(gD) at dx 0.1 m): the simple cubic
-  // lattice is unstable under compression at h = 1.59 dx; full level.
-  cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed-study", "box:L=3,B=3,H=3", 2.0, 3, 0.2, "",
-                         "accurate", "relaxed"));
-  cs.push_back(rest_case("sph.cyl3d.hydrostatic-relaxed-study", "cylinder:R=1.744,H=3", 2.0, 3, 0.2, "",
-                         "accurate", "relaxed"));
+  // sqrt(gD)), from the set's relaxed packing: in quick the study's own tanks at dx 0.2 m, in full also
+  // these small ones at dx 0.1 m. Full also reports them from the lattice (0.022 and 0.037 sqrt(gD) at dx
+  // 0.1 m: the simple cubic lattice is unstable under compression at h = 1.59 dx), the start the set left.
+  cs.push_back(
+      rest_case("sph.box3d.hydrostatic-relaxed-study", "box:L=3,B=3,H=3", 2.0, 3, 0.2, "", "accurate"));
+  cs.push_back(
+      rest_case("sph.cyl3d.hydrostatic-relaxed-study", "cylinder:R=1.744,H=3", 2.0, 3, 0.2, "", "accurate"));
   if (!quick) {
-    cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed", box3r, 0.7, 3, 0.1, "", "accurate", "relaxed"));
-    cs.push_back(rest_case("sph.cyl3d.hydrostatic-relaxed", cylr, 0.7, 3, 0.1, "", "accurate", "relaxed"));
-    cs.push_back(rest_case("sph.box3d.hydrostatic-accurate", box3r, 0.7, 3, 0.1, "", "accurate"));
-    cs.push_back(rest_case("sph.cyl3d.hydrostatic-accurate", cylr, 0.7, 3, 0.1, "", "accurate"));
+    cs.push_back(rest_case("sph.box3d.hydrostatic-relaxed", box3r, 0.7, 3, 0.1, "", "accurate"));
+    cs.push_back(rest_case("sph.cyl3d.hydrostatic-relaxed", cylr, 0.7, 3, 0.1, "", "accurate"));
+    cs.push_back(rest_case("sph.box3d.hydrostatic-lattice", box3r, 0.7, 3, 0.1, "", "accurate", "lattice"));
+    cs.push_back(rest_case("sph.cyl3d.hydrostatic-lattice", cylr, 0.7, 3, 0.1, "", "accurate", "lattice"));
   }
   if (!quick) {
     cs.push_back(rest_case("sph.box3d.hydrostatic-cubic", box3r, 0.7, 3, 0.1, "cubic-spline"));

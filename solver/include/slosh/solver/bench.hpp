@@ -17,9 +17,15 @@ struct BenchReport {
   double bytes_per_particle = 0.0;  ///< measured from the allocated arrays
   int threads = 0;
   const char* compaction = "";  ///< the float neighbour list's compaction on this CPU: avx512, avx2, portable
+  /// packing "relaxed" (still surface): the relaxation before the steps, which a study's cases of one tank
+  /// and fill share (wall time, rate evaluations, whether it met its tolerance).
+  bool relaxed = false, relax_converged = false;
+  double relax_s = 0.0;
+  int relax_iterations = 0;
 };
 
-/// Runs `steps` steps of `config` (after one untimed warm-up step) in memory.
+/// Runs `steps` steps of `config` (after its relaxed packing, timed apart, and one untimed warm-up step) in
+/// memory.
 BenchReport run_benchmark(const SimulationConfig& config, int steps);
 
 }  // namespace slosh::solver
