@@ -239,11 +239,10 @@ std::vector<ConfigField> step_fields() {
        .member = &C::packing,
        .json = "packing",
        .help =
-           "initial liquid arrangement: lattice (the paper's) | relaxed (the lattice moved, before t = 0, "
-           "to where the forces balance its hydrostatic load; a still surface only: with an initial tilt "
-           "the lattice; run.json says whether it converged: it does at the accurate set's h with its wall "
-           "occupancy in the study's tanks at dx 0.2 m and the verify rest tanks at dx 0.1 m; for rest "
-           "states: it doubles the damping of sloshing, docs/solver.md section 8)",
+           "initial liquid arrangement: lattice (the paper's) | relaxed (the accurate set's in 3D: the "
+           "lattice moved, before t = 0, to where the forces balance its hydrostatic load, so that a still "
+           "tank stays still; a still surface only: with an initial tilt the lattice; run.json says whether "
+           "it converged; docs/solver.md section 8)",
        .check = one_of({"lattice", "relaxed"}, "must be 'lattice' or 'relaxed'")},
   };
 }

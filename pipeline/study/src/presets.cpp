@@ -86,12 +86,15 @@ std::vector<Preset> builtin_presets() {
       named("quick-paper"), "quick",
       "all 16 cases on a 2-core machine in at most 45 minutes: 3D SPH on the accurate formulation "
       "(docs/solver.md section 8: Adami walls with free slip, Fourtakas delta-SPH, Wendland C2, c0 = 15 "
-      "sqrt(gD)) at dx = 0.15 m (L/dx = 20) with the one-evaluation Verlet step, over a 10 s strong-motion "
-      "window: 24 min on 2 cores (AMD EPYC with AVX-512); its free decay: period +1.1 %, damping 1.2 % of "
-      "critical, where the paper's terms at dx = 0.2 m (quick-paper) give -13 % and 7.7 %");
+      "sqrt(gD), in 3D alpha = 0.0025 on a relaxed initial packing, one relaxation per tank and fill) at "
+      "dx = 0.15 m (L/dx = 20) with the one-evaluation Verlet step, over a 10 s strong-motion window: 39 min "
+      "on 2 cores (AMD EPYC with AVX-512); its damping check (a resonant pulse from rest): period -0.7 %, "
+      "damping 1.8 % of critical, where the paper's terms at dx = 0.2 m (quick-paper) give -13 % and 7.7 % "
+      "from a released tilt");
   for (auto& [key, value] : quick.settings) {
     if (key == "solver.dx") value = "0.15";
-    if (key == "periods.free_decay_amplitude") value = "0.3";  // 2 dx: whole lattice layers
+    // 2 dx, whole lattice layers, for a tilt (with solver.packing = "lattice"; the relaxed set pulses).
+    if (key == "periods.free_decay_amplitude") value = "0.3";
   }
   quick.settings.push_back({"solver.integrator", "\"verlet\""});
   v.insert(v.begin(), std::move(quick));

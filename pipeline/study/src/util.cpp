@@ -96,7 +96,7 @@ std::string resolution_notes(const Study& s) {
              ? "Numerical damping grows with dx (artificial viscosity acts like nu ~ alpha h c0 / 10, "
                "docs/solver.md section 1): expect lower SPH peaks and a faster decay than the analytic model "
                "(0.5 % damping)."
-             : "Numerical damping is small on this formulation but not zero: the free-decay check "
+             : "Numerical damping is small on this formulation but not zero: the damping check "
                "(periods.damping_check) measures it.";
   }
   return n;
