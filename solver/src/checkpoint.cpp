@@ -156,6 +156,12 @@ bool load_packing(const std::filesystem::path& path, Sim<D>& s, const std::strin
   r.get_array(s.f.id, s.f.n);
   if (r.in.peek() != std::char_traits<char>::eof())
     throw InputError(where(path.string(), 0, "packing state has trailing bytes"));
+  std::vector<bool> seen(s.f.n, false);  // the ids must be this run's liquid, each once
+  for (std::size_t i = 0; i < s.f.n; ++i) {
+    if (s.f.id[i] >= s.f.n || seen[s.f.id[i]])
+      throw InputError(where(path.string(), 0, "packing state's particle ids are damaged"));
+    seen[s.f.id[i]] = true;
+  }
   s.relaxation = rx;
   return true;
 }

@@ -186,6 +186,11 @@ TEST_CASE("relaxed packing: a run started from a shared packing state is the run
     CHECK_THROWS_WITH_AS(run_simulation(shared), truncated.c_str(), slosh::InputError);
     slosh::write_text_atomic(state, bytes + "x");
     CHECK_THROWS_WITH_AS(run_simulation(shared), doctest::Contains("trailing bytes"), slosh::InputError);
+    std::string twice = bytes;  // the last id made equal to the one before it
+    std::copy_n(bytes.end() - 8, 4, twice.end() - 4);
+    slosh::write_text_atomic(state, twice);
+    CHECK_THROWS_WITH_AS(run_simulation(shared), doctest::Contains("particle ids are damaged"),
+                         slosh::InputError);
     slosh::write_text_atomic(state, "not a state");
     CHECK_THROWS_WITH_AS(run_simulation(shared), doctest::Contains("not a slosh packing state"),
                          slosh::InputError);
