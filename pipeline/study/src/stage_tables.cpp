@@ -128,12 +128,12 @@ json table2(Context& c, const Study& st, const std::vector<std::string>& fd_ids)
         "(docs/analytic.md "
         "section 2).";
   if (!fd_ids.empty())
-    md << (shares_packing(st) ? " SPH: free decay after a resonant pulse from the relaxed rest state "
-                                "(damped-sinusoid fit to "
-                                "the base shear from half a period after the pulse)."
-                              : " SPH: free decay of a first-mode tilt (zero-crossing fit of the "
-                                "antisymmetric wall elevation "
-                                "(eta+ - eta-)/2 from T1/2 on).");
+    md << " SPH: "
+       << (shares_packing(st)
+               ? "free decay after a resonant pulse from the relaxed rest state (damped-sinusoid "
+                 "fit to the base shear from half a period after the pulse)."
+               : "free decay of a first-mode tilt (zero-crossing fit of the antisymmetric wall "
+                 "elevation (eta+ - eta-)/2 from T1/2 on).");
   md << "\n\n| fill |";
   for (const auto& t : st.tanks) md << fmt::format(" {0} analytic | {0} SPH | {0} paper |", t.label);
   md << "\n|---|";

@@ -340,7 +340,8 @@ std::vector<Case> sph_cases(Level level) {
   // The accurate formulation at rest for 10 s (docs/solver.md §8: bottom pressure 1 %, max speed 1e-3
   // sqrt(gD)), from the set's relaxed packing: in quick the study's own tanks at dx 0.2 m, in full also
   // these small ones at dx 0.1 m. Full also reports them from the lattice (0.022 and 0.037 sqrt(gD) at dx
-  // 0.1 m: the simple cubic lattice is unstable under compression at h = 1.59 dx), the start the set left.
+  // 0.1 m with alpha 0.01: the simple cubic lattice is unstable under compression at h = 1.59 dx), the start
+  // the set left.
   cs.push_back(
       rest_case("sph.box3d.hydrostatic-relaxed-study", "box:L=3,B=3,H=3", 2.0, 3, 0.2, "", "accurate"));
   cs.push_back(
