@@ -23,6 +23,15 @@ void put_array(std::ostream& o, const std::vector<T>& v, std::size_t n) {
   o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
 }
 
+/// The head of both files: an 8-byte magic, the dimension and a length-prefixed text (the checkpoint's
+/// physics fingerprint, the packing state's key).
+void put_head(std::ostream& o, const char (&magic)[8], std::uint32_t dim, const std::string& text) {
+  o.write(magic, 8);
+  put(o, dim);
+  put(o, static_cast<std::uint64_t>(text.size()));
+  o.write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
 struct Reader {
   std::ifstream in;
   std::filesystem::path path;
@@ -39,6 +48,18 @@ struct Reader {
     in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
     if (!in) throw InputError(where(path.string(), 0, what + " is truncated or damaged"));
   }
+  /// Whether the file starts with `magic` (false also when it is shorter).
+  bool has_magic(const char (&magic)[8]) {
+    char m[8];
+    in.read(m, 8);
+    return in && std::memcmp(m, magic, 8) == 0;
+  }
+  /// put_head's text; a short read leaves `in` failed for the caller to report.
+  std::string get_text() {
+    std::string t(get<std::uint64_t>(), '\0');
+    in.read(t.data(), static_cast<std::streamsize>(t.size()));
+    return t;
+  }
 };
 }  // namespace
 
@@ -48,10 +69,7 @@ void save_checkpoint(const std::filesystem::path& path, const Sim<D>& s, const B
   write_file_atomic(
       path,
       [&](std::ostream& o) {
-        o.write(kMagic, 8);
-        put(o, static_cast<std::uint32_t>(D));
-        put(o, static_cast<std::uint64_t>(fingerprint.size()));
-        o.write(fingerprint.data(), static_cast<std::streamsize>(fingerprint.size()));
+        put_head(o, kMagic, D, fingerprint);
         put(o, s.t), put(o, s.dt), put(o, s.step), put(o, s.thermal), put(o, s.bad_since);
         put(o, s.roof_window), put(o, s.shear_window);
         const Relaxation& rx = s.relaxation;
@@ -80,14 +98,11 @@ void load_checkpoint(const std::filesystem::path& path, Sim<D>& s, Bookkeeping& 
                      const std::string& fingerprint) {
   Reader r{std::ifstream(path, std::ios::binary), path};
   if (!r.in) throw InputError(where(path.string(), 0, "--resume: no checkpoint to resume from"));
-  char magic[8];
-  r.in.read(magic, 8);
-  if (!r.in || std::memcmp(magic, kMagic, 8) != 0)
+  if (!r.has_magic(kMagic))
     throw InputError(where(path.string(), 0, "not a slosh checkpoint of this version"));
   if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(D))
     throw InputError(where(path.string(), 0, "checkpoint has a different dimension"));
-  std::string fp(r.get<std::uint64_t>(), '\0');
-  r.in.read(fp.data(), static_cast<std::streamsize>(fp.size()));
+  const std::string fp = r.get_text();
   if (!r.in || fp != fingerprint)
     throw InputError(
         where(path.string(), 0,
@@ -121,10 +136,7 @@ void save_packing(const std::filesystem::path& path, const Sim<D>& s, const std:
   write_file_atomic(
       path,
       [&](std::ostream& o) {
-        o.write(kPackingMagic, 8);
-        put(o, static_cast<std::uint32_t>(D));
-        put(o, static_cast<std::uint64_t>(key.size()));
-        o.write(key.data(), static_cast<std::streamsize>(key.size()));
+        put_head(o, kPackingMagic, D, key);
         const Relaxation& rx = s.relaxation;
         put(o, std::uint8_t{rx.converged}), put(o, rx.iterations), put(o, rx.residual);
         put(o, static_cast<std::uint64_t>(s.f.n));
@@ -138,13 +150,10 @@ template <int D>
 bool load_packing(const std::filesystem::path& path, Sim<D>& s, const std::string& key) {
   Reader r{std::ifstream(path, std::ios::binary), path, "packing state"};
   if (!r.in) return false;
-  char magic[8];
-  r.in.read(magic, 8);
-  if (!r.in || std::memcmp(magic, kPackingMagic, 8) != 0)
+  if (!r.has_magic(kPackingMagic))
     throw InputError(where(path.string(), 0, "not a slosh packing state of this version"));
   if (r.get<std::uint32_t>() != static_cast<std::uint32_t>(D)) return false;
-  std::string k(r.get<std::uint64_t>(), '\0');
-  r.in.read(k.data(), static_cast<std::streamsize>(k.size()));
+  const std::string k = r.get_text();
   if (!r.in) throw InputError(where(path.string(), 0, "packing state is truncated or damaged"));
   if (k != key) return false;
   Relaxation rx;
