@@ -178,6 +178,12 @@ void run_simulate(SimulateArgs& a) {
     s = solver::run_simulation(c, progress, &interrupt_flag());
   }
   if (!c.quiet) std::fprintf(stderr, "\n");
+  if (s.while_relaxing) {
+    std::fprintf(stderr,
+                 "simulate: interrupted while relaxing the initial packing, before t = 0; nothing written, "
+                 "run the same command again (without --resume)\n");
+    throw CLI::RuntimeError(130);
+  }
   print_summary(s);
   if (s.status == solver::RunStatus::Interrupted) {
     std::fprintf(stderr,

@@ -1,6 +1,7 @@
 // The relaxed packing shared between runs (SimulationConfig::packing_state, docs/solver.md section 8): the
 // relaxation depends only on the tank, fill, resolution and the pair physics, so the runs of a study that
 // differ in their motion alone start from one relaxed state instead of relaxing sixteen times.
+#include <atomic>
 #include <chrono>
 #include <string>
 
@@ -26,30 +27,35 @@ std::string packing_key(const SimulationConfig& config) {
 namespace detail {
 
 template <int D>
-void relaxed_start(Sim<D>& sim) {
+bool relaxed_start(Sim<D>& sim, const std::atomic<bool>* cancel) {
   const auto& path = sim.cfg.packing_state;
-  if (path.empty()) return sim.relax();
-  const std::string key = packing_key(sim.cfg);
-  if (load_packing<D>(path, sim, key)) return sim.rest_state();
-  sim.relax();
-  save_packing<D>(path, sim, key);
+  const std::string key = path.empty() ? std::string() : packing_key(sim.cfg);
+  if (!path.empty() && load_packing<D>(path, sim, key)) {
+    sim.rest_state();
+    return true;
+  }
+  sim.relax(kRelaxMaxIterations, cancel);
+  if (sim.relaxation.interrupted) return false;
+  if (!path.empty()) save_packing<D>(path, sim, key);
+  return true;
 }
 
-template void relaxed_start<2>(Sim<2>&);
-template void relaxed_start<3>(Sim<3>&);
+template bool relaxed_start<2>(Sim<2>&, const std::atomic<bool>*);
+template bool relaxed_start<3>(Sim<3>&, const std::atomic<bool>*);
 
 }  // namespace detail
 
 namespace {
 
 template <int D>
-PackingSummary prepare(const SimulationConfig& c) {
+PackingSummary prepare(const SimulationConfig& c, const std::atomic<bool>* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   detail::Sim<D> sim(c);
-  detail::relaxed_start<D>(sim);
+  detail::relaxed_start<D>(sim, cancel);
   const detail::Relaxation& rx = sim.relaxation;
   return {.converged = rx.converged,
           .read = rx.read,
+          .interrupted = rx.interrupted,
           .iterations = rx.iterations,
           .residual = rx.residual,
           .tolerance = detail::kRelaxTolerance * sim.p.g,
@@ -58,13 +64,14 @@ PackingSummary prepare(const SimulationConfig& c) {
 
 }  // namespace
 
-PackingSummary prepare_packing(const SimulationConfig& config) {
+PackingSummary prepare_packing(const SimulationConfig& config, const std::atomic<bool>* cancel) {
   config.validate();
   detail::require(config.packing == "relaxed" && config.initial_tilt == 0.0 && !config.packing_state.empty(),
                   "packing_state",
                   "prepare_packing needs packing 'relaxed', no initial tilt and a packing_state file");
-  return with_threads(config.threads,
-                      [&] { return config.dim == 2 ? prepare<2>(config) : prepare<3>(config); });
+  return with_threads(config.threads, [&] {
+    return config.dim == 2 ? prepare<2>(config, cancel) : prepare<3>(config, cancel);
+  });
 }
 
 }  // namespace slosh::solver

@@ -17,6 +17,7 @@
 // section 8 gives the iteration counts).
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -102,7 +103,7 @@ struct Snapshot {
 }  // namespace
 
 template <int D>
-void Sim<D>::relax(int max_iterations) {
+void Sim<D>::relax(int max_iterations, const std::atomic<bool>* cancel) {
   // Residual bound: a force of 2e-5 g moves a still tank by ~2e-4 m/s in 1 s (measured, box 1 x 0.6 m,
   // D = 0.7 m, dx 0.1 m: the rest state at 1e-3 sqrt(gD) = 2.6e-3 m/s needs below ~1e-3 m/s^2).
   const double tol = kRelaxTolerance * p.g;
@@ -120,6 +121,11 @@ void Sim<D>::relax(int max_iterations) {
   Snapshot<D> best;
   grid.disp = grid.skin;  // sort first
   for (int it = 0;; ++it) {
+    // A relaxation at a fine dx runs for minutes to an hour: a study's or simulate's interruption stops it.
+    if (cancel && cancel->load(std::memory_order_relaxed)) {
+      relaxation.interrupted = true;
+      return;
+    }
     // As the time loop: re-sort once a particle may have moved more than half the skin (sort_fluid(true)
     // permutes v_n with the positions); the moves below are counted from the sort.
     if (2.0 * grid.disp > grid.skin) sort_fluid(true), grid.disp = grid.disp_n = 0.0;
@@ -151,8 +157,8 @@ void Sim<D>::rest_state() {
   sort_fluid(false);
 }
 
-template void Sim<2>::relax(int);
-template void Sim<3>::relax(int);
+template void Sim<2>::relax(int, const std::atomic<bool>*);
+template void Sim<3>::relax(int, const std::atomic<bool>*);
 template void Sim<2>::rest_state();
 template void Sim<3>::rest_state();
 

@@ -105,7 +105,14 @@ RunSummary run(const SimulationConfig& cfg, const ProgressFn& progress, std::ato
     files.reopen(bk);
   } else {
     // Only a still surface has a rest state to relax to (an initial tilt is released from the lattice).
-    if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0) detail::relaxed_start(sim);
+    if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0 && !detail::relaxed_start(sim, cancel)) {
+      // Interrupted before t = 0: the folder's files (an earlier run's, if any) stay as they were.
+      RunSummary none;
+      none.status = RunStatus::Interrupted, none.while_relaxing = true;
+      none.particles = {sim.f.n, sim.bd.n};
+      none.wall_s = seconds_since(wall0);
+      return none;
+    }
     files.start();
   }
   auto ag = [&](double t) { return cfg.excitation.at(t + cfg.start); };

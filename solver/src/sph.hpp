@@ -2,6 +2,7 @@
 // The WCSPH state and its time step (docs/solver.md sections 1, 2 and 5), templated on the dimension D.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -105,9 +106,10 @@ inline constexpr int kRelaxMaxIterations = 60000;
 /// What the relaxed packing did (relax.cpp; run.json "packing").
 struct Relaxation {
   bool applied = false, converged = false;
-  bool read = false;      ///< read from SimulationConfig::packing_state, not relaxed in this run
-  int iterations = 0;     ///< rate evaluations
-  double residual = 0.0;  ///< the largest liquid acceleration left, m/s^2
+  bool read = false;         ///< read from SimulationConfig::packing_state, not relaxed in this run
+  bool interrupted = false;  ///< stopped by the cancel flag: the liquid's state is not a start
+  int iterations = 0;        ///< rate evaluations
+  double residual = 0.0;     ///< the largest liquid acceleration left, m/s^2
 };
 
 Params make_params(const SimulationConfig& c, const TankModel& m);
@@ -161,8 +163,9 @@ class Sim {
   EvalStats evaluate(double ag);
   /// The relaxed packing (relax.cpp): moves the liquid to where the forces vanish under the hydrostatic
   /// load, then sets the state at t = 0 (at rest, hydrostatic densities); after max_iterations rate
-  /// evaluations without converging, the state of the lowest residual seen.
-  void relax(int max_iterations = kRelaxMaxIterations);
+  /// evaluations without converging, the state of the lowest residual seen. Polls `cancel` every
+  /// iteration: once it is set, returns at once with relaxation.interrupted and the liquid left mid-way.
+  void relax(int max_iterations = kRelaxMaxIterations, const std::atomic<bool>* cancel = nullptr);
   /// The state at t = 0 from the liquid's positions and ids (relax() ends with it; a packing state read
   /// from a file starts with it): at rest, hydrostatic densities, displacements counted from here.
   void rest_state();
@@ -203,9 +206,10 @@ class Sim {
 };
 
 /// The relaxed start of a run (packing.cpp): relax(), or the state in cfg.packing_state when it holds this
-/// run's packing_key (else relax() and write it there).
+/// run's packing_key (else relax() and write it there). False when `cancel` stopped the relaxation: then
+/// nothing is written and the state is not a start.
 template <int D>
-void relaxed_start(Sim<D>& sim);
+bool relaxed_start(Sim<D>& sim, const std::atomic<bool>* cancel = nullptr);
 
 template <int D>
 template <class Fn>

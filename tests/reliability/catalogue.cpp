@@ -393,9 +393,11 @@ const std::vector<Probe>& catalogue() {
 
 const std::vector<std::string>& scenario_ids() {
   static const std::vector<std::string> ids = {
-      "scenario-simulate-sigint",          "scenario-simulate-sigterm",    "scenario-simulate-kill9-resume",
-      "scenario-simulate-force",           "scenario-study-force-scratch", "scenario-study-damaged-case",
-      "scenario-study-failure-keeps-good", "scenario-study-sigint-report", "scenario-study-readonly-quiet"};
+      "scenario-simulate-sigint",          "scenario-simulate-sigterm",
+      "scenario-simulate-sigint-relaxing", "scenario-simulate-kill9-resume",
+      "scenario-simulate-force",           "scenario-study-force-scratch",
+      "scenario-study-damaged-case",       "scenario-study-failure-keeps-good",
+      "scenario-study-sigint-report",      "scenario-study-readonly-quiet"};
   return ids;
 }
 

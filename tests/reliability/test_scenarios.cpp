@@ -6,8 +6,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <map>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -90,6 +92,35 @@ TEST_CASE(
 }
 
 TEST_CASE("scenario-simulate-sigterm: SIGTERM does the same") { interrupt_and_resume(SIGTERM, "sigterm"); }
+
+TEST_CASE(
+    "scenario-simulate-sigint-relaxing: SIGINT while the initial packing relaxes stops it and writes "
+    "nothing") {
+  TempDir d("sigint-relaxing");
+  fs::create_directories(d.path);
+  // The study's box at dx 0.15 m on the accurate set (relaxed packing): its relaxation takes about 22 000
+  // iterations, 1-2 min on 2 cores. The signal comes 0.5 s after the run's first line, once the handler
+  // (installed a few statements after that line) is in place.
+  const std::string args =
+      "simulate --tank box:L=3,B=3,H=3 --fill 2 --dx 0.15 --formulation accurate --motion none --threads 1 "
+      "--duration 1 --out " +
+      q(d / "run");
+  const pid_t pid = start_slosh(args, d / "run.out", d / "run.err");
+  REQUIRE(wait_until([&] {
+    return size_of(d / "run.err") > 0 &&
+           text(d / "run.err").find("formulation accurate") != std::string::npos;
+  }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGINT);
+  const int rc = wait_slosh(pid);
+  const std::string err = text(d / "run.err");
+  INFO("stderr: ", err);
+  CHECK(rc == 130);
+  CHECK(err.find("interrupted while relaxing the initial packing, before t = 0; nothing written") !=
+        std::string::npos);
+  for (const char* name : {"checkpoint.bin", "run.json", "probes.csv", "health.csv"})
+    CHECK_MESSAGE(!fs::exists(d / "run" / name), name);
+}
 
 TEST_CASE(
     "scenario-simulate-kill9-resume: after kill -9, --resume from the last checkpoint equals a whole run") {

@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -201,4 +203,48 @@ TEST_CASE("relaxed packing: a run started from a shared packing state is the run
   }
   for (const auto* s : {&own, &written, &read}) std::filesystem::remove_all(s->run_json.parent_path());
   std::filesystem::remove_all(state.parent_path());
+}
+
+TEST_CASE("relaxed packing: an interruption while it relaxes stops the relaxation and writes nothing") {
+  SimulationConfig c = rest_tank("relaxed");
+  c.duration = 0.05, c.checkpoint_minutes = 0, c.threads = 2;
+  c.out_dir = slosh::test::scratch_dir("pk-cancel");
+  std::filesystem::create_directories(c.out_dir);
+  const auto state = c.out_dir / "state.bin";
+  const auto earlier = c.out_dir / "probes.csv";  // an earlier run's file in the folder
+  slosh::write_text_atomic(earlier, "an earlier run\n");
+  c.packing_state = state;
+  std::atomic<bool> stop{true};
+  const RunSummary s = run_simulation(c, {}, &stop);
+  CHECK(s.status == RunStatus::Interrupted);
+  CHECK(s.while_relaxing);
+  CHECK(s.steps == 0);
+  CHECK(slosh::test::file_bytes(earlier) == "an earlier run\n");
+  for (const char* name : {"checkpoint.bin", "run.json", "health.csv", "state.bin"})
+    CHECK_MESSAGE(!std::filesystem::exists(c.out_dir / name), name);
+  const PackingSummary none = prepare_packing(c, &stop);
+  CHECK(none.interrupted);
+  CHECK(none.iterations == 0);
+  CHECK_FALSE(std::filesystem::exists(state));
+
+  // Set while it iterates (this relaxation takes about 2 500 iterations, 1-2 s; 0.2 s in, a few hundred are
+  // done): it stops there.
+  stop = false;
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  const PackingSummary part = prepare_packing(c, &stop);
+  setter.join();
+  CAPTURE(part.iterations);
+  CHECK(part.interrupted);
+  CHECK(part.iterations > 0);
+  CHECK_FALSE(std::filesystem::exists(state));
+  stop = false;
+  const PackingSummary full = prepare_packing(c, &stop);
+  CHECK_FALSE(full.interrupted);
+  CHECK(full.converged);
+  CHECK(full.iterations > part.iterations);
+  CHECK(std::filesystem::exists(state));
+  std::filesystem::remove_all(c.out_dir);
 }

@@ -50,6 +50,9 @@ solver::RunSummary run_solver(Context& c, solver::SimulationConfig cfg, const st
     cfg.resume = false;
     summary = solver::run_simulation(cfg, progress, c.cancel_flag());
   }
+  if (summary.while_relaxing)
+    throw CancelledError(
+        "interrupted while relaxing the initial packing; the next run starts the case again");
   if (summary.status == solver::RunStatus::Interrupted)
     throw CancelledError(
         fmt::format("interrupted at t = {:.2f} s of {:.2f} s; checkpoint written, the next run resumes",

@@ -33,7 +33,12 @@ json run_packing(Context& c, const Study& st, const std::string& tank, double fi
   cfg.threads = c.threads();
   std::error_code ec;
   if (c.force()) fs::remove(cfg.packing_state, ec);
-  const auto s = solver::prepare_packing(cfg);
+  const auto s = solver::prepare_packing(cfg, c.cancel_flag());
+  if (s.interrupted)
+    throw CancelledError(
+        fmt::format("interrupted after {} relaxation iterations; nothing written, the next "
+                    "run relaxes again",
+                    s.iterations));
   if (!s.converged)
     c.warn(
         fmt::format("{}: the relaxation stopped at its cap of {} iterations, {:.3g} m/s^2 left (tolerance "

@@ -202,7 +202,9 @@ struct Progress {
 using ProgressFn = std::function<void(const Progress&)>;
 
 /// Completed: reached `duration`. Interrupted: the cancel flag was set; a checkpoint was written and the run
-/// can be continued with resume = true (no exception is thrown for an interruption).
+/// can be continued with resume = true (no exception is thrown for an interruption), unless it was set while
+/// the initial packing relaxed (RunSummary::while_relaxing): then the run had not started, nothing was
+/// written, and it is run again from the start.
 enum class RunStatus { Completed, Interrupted };
 std::string to_string(RunStatus s);
 
@@ -213,6 +215,7 @@ struct RunSummary {
   double t_end = 0.0;       ///< simulated time reached, s
   double wall_s = 0.0;      ///< wall seconds of this process's run
   bool resumed = false;
+  bool while_relaxing = false;  ///< interrupted before t = 0, while relaxing the initial packing
   // Peaks over the probes written by this run and any resumed part (from probes.csv).
   double eta_max_m = 0.0;         ///< max over both elevation lines of eta (run-up), m
   double eta_abs_max_m = 0.0;     ///< max |eta| over both elevation lines, m
@@ -241,10 +244,11 @@ RunSummary run_simulation(const SimulationConfig& config, const ProgressFn& prog
 /// What a relaxed packing did (run.json "packing"; docs/solver.md section 8).
 struct PackingSummary {
   bool converged = false;
-  bool read = false;       ///< read from config.packing_state (no relaxation run)
-  int iterations = 0;      ///< rate evaluations of the relaxation
-  double residual = 0.0;   ///< the largest liquid acceleration left, m/s^2
-  double tolerance = 0.0;  ///< m/s^2
+  bool read = false;         ///< read from config.packing_state (no relaxation run)
+  bool interrupted = false;  ///< the cancel flag stopped the relaxation: nothing was written
+  int iterations = 0;        ///< rate evaluations of the relaxation
+  double residual = 0.0;     ///< the largest liquid acceleration left, m/s^2
+  double tolerance = 0.0;    ///< m/s^2
   double wall_s = 0.0;
 };
 /// The fields of `config` a relaxed packing depends on, as text: runs with the same key relax to the same
@@ -252,7 +256,8 @@ struct PackingSummary {
 std::string packing_key(const SimulationConfig& config);
 /// Makes config.packing_state hold the relaxed state of `config` (packing "relaxed", no initial tilt, a
 /// packing_state set): reads it when the file already holds this key, else relaxes and writes it. For a
-/// study's cases that share one tank and fill.
-PackingSummary prepare_packing(const SimulationConfig& config);
+/// study's cases that share one tank and fill. `cancel` is polled every relaxation iteration; once set, it
+/// returns with `interrupted` and writes nothing.
+PackingSummary prepare_packing(const SimulationConfig& config, const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace slosh::solver
