@@ -11,6 +11,7 @@
 #include "slosh/common/io.hpp"
 #include "slosh/common/units.hpp"
 #include "slosh/pipeline/verify.hpp"
+#include "slosh/solver/config_fields.hpp"
 #include "sph_common.hpp"
 #include "temp_files.hpp"
 
@@ -183,6 +184,42 @@ TEST_CASE("a whole-budget simulation runs after the others, on all threads") {
   const auto t_whole = fs::last_write_time(o.out_dir / "runs/whole/run.json"),
              t_slot = fs::last_write_time(o.out_dir / "runs/slot/run.json");
   CHECK(t_whole > t_slot);
+  fs::remove_all(o.out_dir);
+}
+
+TEST_CASE("simulations of one relaxed packing relax once and share the state") {
+  // Two runs of one small 3D tank on the accurate set (relaxed packing) that differ only in their motion;
+  // whole-budget, so the second starts after the first has written the state.
+  auto o = toy_options("packing");
+  auto sim_case = [](const std::string& id, double a0) {
+    v::Case c;
+    c.id = "toy." + id, c.group = "toy", c.title = id;
+    auto cfg = v::sph::config("box:L=0.8,B=0.8,H=0.6", 0.4, 3, 0.1, 0.02);
+    cfg.formulation = "accurate";
+    slosh::solver::apply_formulation(cfg, [](std::string_view) { return false; });
+    cfg.excitation = slosh::solver::Excitation::harmonic(a0, 1.0);
+    cfg.probe_inset = 0.05;  // m: the default lines at 2h and 3h do not fit this small tank
+    c.sims = {{id, cfg, true}};
+    c.run = [id](const v::CaseEnv& env) {
+      v::CaseOutput out;
+      const auto& pk = env.sim(id).run_json.at("packing");
+      out.rows.push_back(
+          v::info_row("read", pk.at("read_from_state_file").get<bool>() ? 1.0 : 0.0, 0.0, "", "test"));
+      out.rows.push_back(v::info_row("iterations", pk.at("iterations").get<double>(), 0.0, "", "test"));
+      return out;
+    };
+    return c;
+  };
+  const auto rep = v::run_cases({sim_case("first", 0.1), sim_case("second", 0.2)}, o);
+  REQUIRE(rep.cases.size() == 2);
+  REQUIRE(rep.cases[0].rows.size() == 2);
+  REQUIRE(rep.cases[1].rows.size() == 2);
+  CHECK(rep.cases[0].rows[0].measured + rep.cases[1].rows[0].measured == 1.0);  // one relaxed, one read
+  CHECK(rep.cases[0].rows[1].measured == rep.cases[1].rows[1].measured);
+  std::size_t states = 0;
+  for (const auto& e : fs::directory_iterator(o.out_dir / "packing"))
+    states += e.path().extension() == ".bin";
+  CHECK(states == 1);
   fs::remove_all(o.out_dir);
 }
 

@@ -88,11 +88,19 @@ Task make_sim_task(const SimRequest& req, const fs::path& out_dir, const std::st
   t.kind = "verify-sim";
   t.heavy = !req.whole_budget;
   t.inputs = {{"build", build}, {"config", sim_config_json(req.config)}};
-  t.run = [req, out_dir, threads](Context& ctx) {
+  t.run = [req, out_dir, threads, build](Context& ctx) {
     solver::SimulationConfig cfg = req.config;
     cfg.out_dir = out_dir / "runs" / req.id;
     cfg.threads = req.whole_budget ? std::max(ctx.threads(), threads) : ctx.threads();
     cfg.quiet = true;
+    // Simulations of one tank, fill, resolution and physics relax once (the full level's three at dx 0.1 m
+    // in the study's box: 54 770 iterations each): the first writes the state, the others read it, and a
+    // run from it is bitwise the run that relaxed itself (tests/solver/test_relaxed.cpp). The binary's id
+    // in the name makes a rebuilt slosh relax anew.
+    if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0 && cfg.packing_state.empty()) {
+      fs::create_directories(out_dir / "packing");
+      cfg.packing_state = out_dir / "packing" / (fnv1a64_hex(build + solver::packing_key(cfg)) + ".bin");
+    }
     std::error_code ec;
     fs::remove_all(cfg.out_dir, ec);  // a fresh run: no stale probes or checkpoint of other inputs
     const auto summary =
