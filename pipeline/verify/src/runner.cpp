@@ -93,11 +93,13 @@ Task make_sim_task(const SimRequest& req, const fs::path& out_dir, const std::st
     cfg.out_dir = out_dir / "runs" / req.id;
     cfg.threads = req.whole_budget ? std::max(ctx.threads(), threads) : ctx.threads();
     cfg.quiet = true;
-    // Simulations of one tank, fill, resolution and physics relax once (the full level's three at dx 0.1 m
-    // in the study's box: 54 770 iterations each): the first writes the state, the others read it, and a
-    // run from it is bitwise the run that relaxed itself (tests/solver/test_relaxed.cpp). The binary's id
-    // in the name makes a rebuilt slosh relax anew.
-    if (cfg.packing == "relaxed" && cfg.initial_tilt == 0.0 && cfg.packing_state.empty()) {
+    // Whole-budget simulations of one tank, fill, resolution and physics relax once (the full level's three
+    // at dx 0.1 m in the study's box: 54 770 iterations each): the first writes the state, the others read
+    // it, and a run from it is bitwise the run that relaxed itself (tests/solver/test_relaxed.cpp). Only
+    // those: they run one after another, where two slot runs side by side would write one file at once.
+    // The binary's id in the name makes a rebuilt slosh relax anew.
+    if (req.whole_budget && cfg.packing == "relaxed" && cfg.initial_tilt == 0.0 &&
+        cfg.packing_state.empty()) {
       fs::create_directories(out_dir / "packing");
       cfg.packing_state = out_dir / "packing" / (fnv1a64_hex(build + solver::packing_key(cfg)) + ".bin");
     }
