@@ -28,10 +28,13 @@ RunFiles::RunFiles(const SimulationConfig& cfg, const TankModel& model) : cfg_(c
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError(fmt::format("{}: cannot create the output folder: {}", dir.string(), ec.message()));
-  if (cfg.vtk_dt > 0.0) fs::create_directories(vtk_dir, ec);
 }
 
 void RunFiles::start() {
+  // Here, not when constructed: a run interrupted while it relaxes leaves no run file (`slosh simulate`
+  // counts vtk/ among them).
+  std::error_code ec;
+  if (cfg_.vtk_dt > 0.0) fs::create_directories(vtk_dir, ec);
   auto open = [&](std::ofstream& o, const fs::path& p, const std::string& header) {
     o.open(p, std::ios::trunc);
     if (!o) throw IoError(fmt::format("{}: cannot open for writing", p.string()));
@@ -55,6 +58,8 @@ void RunFiles::reopen(const Bookkeeping& bk) {
   open(probes_out_, probes, bk.probes_bytes);
   open(health_out_, health, bk.health_bytes);
   if (cfg_.pressure_series_dt > 0.0) open(series_out_, series, bk.series_bytes);
+  std::error_code ec;
+  if (cfg_.vtk_dt > 0.0) fs::create_directories(vtk_dir, ec);  // a resume may add snapshots
 }
 
 bool RunFiles::probe_due_by(const Bookkeeping& bk, double t) const {

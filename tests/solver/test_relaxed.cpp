@@ -207,7 +207,7 @@ TEST_CASE("relaxed packing: a run started from a shared packing state is the run
 
 TEST_CASE("relaxed packing: an interruption while it relaxes stops the relaxation and writes nothing") {
   SimulationConfig c = rest_tank("relaxed");
-  c.duration = 0.05, c.checkpoint_minutes = 0, c.threads = 2;
+  c.duration = 0.05, c.checkpoint_minutes = 0, c.threads = 2, c.vtk_dt = 0.01;
   c.out_dir = slosh::test::scratch_dir("pk-cancel");
   std::filesystem::create_directories(c.out_dir);
   const auto state = c.out_dir / "state.bin";
@@ -220,7 +220,7 @@ TEST_CASE("relaxed packing: an interruption while it relaxes stops the relaxatio
   CHECK(s.while_relaxing);
   CHECK(s.steps == 0);
   CHECK(slosh::test::file_bytes(earlier) == "an earlier run\n");
-  for (const char* name : {"checkpoint.bin", "run.json", "health.csv", "state.bin"})
+  for (const char* name : {"checkpoint.bin", "run.json", "health.csv", "state.bin", "vtk"})
     CHECK_MESSAGE(!std::filesystem::exists(c.out_dir / name), name);
   const PackingSummary none = prepare_packing(c, &stop);
   CHECK(none.interrupted);
