@@ -98,11 +98,8 @@ Task make_sim_task(const SimRequest& req, const fs::path& out_dir, const std::st
     // it, and a run from it is bitwise the run that relaxed itself (tests/solver/test_relaxed.cpp). Only
     // those: they run one after another, where two slot runs side by side would write one file at once.
     // The binary's id in the name makes a rebuilt slosh relax anew.
-    if (req.whole_budget && cfg.packing == "relaxed" && cfg.initial_tilt == 0.0 &&
-        cfg.packing_state.empty()) {
-      fs::create_directories(out_dir / "packing");
+    if (req.whole_budget && cfg.packing == "relaxed" && cfg.initial_tilt == 0.0 && cfg.packing_state.empty())
       cfg.packing_state = out_dir / "packing" / (fnv1a64_hex(build + solver::packing_key(cfg)) + ".bin");
-    }
     std::error_code ec;
     fs::remove_all(cfg.out_dir, ec);  // a fresh run: no stale probes or checkpoint of other inputs
     const auto summary =
