@@ -3,8 +3,8 @@
 // one case per formulation. There is no reference for the impact: the rows report the roof-force peak, the
 // largest impulse of one impact and the impulse over the window at both resolutions (the finer against the
 // coarser), so that verify.html shows how far the impact is from converged. Mass and containment
-// are checked as in every run. Full level only: on 2 cores the accurate runs take 20 and 64 min with their
-// relaxations, the paper formulation's at dx 0.07 m 74 min (2026-12-25).
+// are checked as in every run. Full level only: the accurate case takes about 1.4 h on 2 cores with its two
+// relaxations, the paper formulation's longer (measured times in docs/solver.md §8).
 #include <cmath>
 
 #include <fmt/format.h>
